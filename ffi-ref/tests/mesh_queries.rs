@@ -1,5 +1,5 @@
 //! krpa-mesh's half-edge queries against OpenMesh's, on every manifold osd-shape and every
-//! production mesh of `../shared/meshes`: counts, valences, boundary flags, edge sets,
+//! production mesh of `tests/data/meshes`: counts, valences, boundary flags, edge sets,
 //! boundary loops and angle-weighted vertex normals.
 //!
 //! "Manifold" means krpa-mesh's `SurfaceMesh::from_polygons` accepts the soup with default
@@ -9,7 +9,7 @@
 use ffi_ref::openmesh::{self, MeshQueries};
 use krpa_mesh::{SurfaceMesh, VertexId};
 use krpa_testkit::MeshSoup;
-use krpa_testkit::shared::{self, Shape};
+use krpa_testkit::data::{self, Shape};
 
 fn rotated_to_min(mut l: Vec<u32>) -> Vec<u32> {
     if let Some(k) = (0..l.len()).min_by_key(|&k| l[k]) {
@@ -156,7 +156,7 @@ fn sweep(shapes: &[Shape]) -> (usize, Vec<String>, Vec<String>) {
 
 #[test]
 fn krpa_mesh_queries_equal_openmesh_on_osd_shapes() {
-    let shapes = shared::osd_shapes().expect("osd-shapes load");
+    let shapes = data::osd_shapes().expect("osd-shapes load");
     let (compared, skipped, diffs) = sweep(&shapes);
     println!(
         "compared {compared} osd-shapes; not manifold for krpa-mesh: {}",
@@ -189,7 +189,7 @@ fn krpa_mesh_queries_equal_openmesh_on_osd_shapes() {
 
 #[test]
 fn krpa_mesh_queries_equal_openmesh_on_production_meshes() {
-    let meshes = shared::production_meshes().expect("shared meshes load");
+    let meshes = data::production_meshes().expect("production meshes load");
     assert_eq!(meshes.len(), 8);
     let (compared, skipped, diffs) = sweep(&meshes);
     assert!(skipped.is_empty(), "{skipped:?}");

@@ -1,4 +1,4 @@
-//! The 122 OpenSubdiv regression shapes of `../shared/osd-shapes` through the OpenSubdiv path:
+//! The 122 OpenSubdiv regression shapes of `tests/data/osd-shapes` through the OpenSubdiv path:
 //! each refines to level 2 with its own scheme and tags (hierarchical-edit tags ignored,
 //! faces with repeated vertices and non-manifold topology accepted as OpenSubdiv accepts
 //! them), with face counts checked against the splitting rules and the level-2 stencil table
@@ -6,7 +6,7 @@
 
 use ffi_ref::{OsdOptions, Scheme, osd};
 use krpa_testkit::compare::compare_points;
-use krpa_testkit::shared::{self, Shape};
+use krpa_testkit::data::{self, Shape};
 
 fn options(s: &Shape) -> OsdOptions {
     let mut o = OsdOptions::new(
@@ -33,7 +33,7 @@ fn expected_faces(s: &Shape) -> usize {
 
 #[test]
 fn all_osd_shapes_refine_to_level_2() {
-    let shapes = shared::osd_shapes().expect("../shared/osd-shapes loads");
+    let shapes = data::osd_shapes().expect("tests/data/osd-shapes loads");
     assert_eq!(shapes.len(), 122);
     let mut failures = Vec::new();
     for s in &shapes {
@@ -77,7 +77,7 @@ fn all_osd_shapes_refine_to_level_2() {
 /// masks overrun a buffer on some of them, see `ffi_ref::osd::limit`).
 #[test]
 fn all_manifold_osd_shapes_have_finite_limits() {
-    let shapes = shared::osd_shapes().expect("../shared/osd-shapes loads");
+    let shapes = data::osd_shapes().expect("tests/data/osd-shapes loads");
     let mut evaluated = 0;
     for s in &shapes {
         if s.soup.manifold_defect().is_some() {

@@ -1,4 +1,4 @@
-//! Runs the `krpa` binary: help, usage errors, info and convert on the shared meshes, every
+//! Runs the `krpa` binary: help, usage errors, info and convert on the test meshes, every
 //! bad-input class of krpa-mesh, render (also after subdivision), subdivide (equal to
 //! krpa-subdiv on OpenSubdiv's shapes, stats, tags, memory guard, the own-split schemes equal
 //! to the library, what is not built yet),
@@ -12,9 +12,8 @@ use krpa_scheme::{
 };
 use krpa_subdiv::{PrimvarRefiner, Refiner, TopologyDescriptor};
 use krpa_testkit::compare::{compare_meshes, compare_points};
-use krpa_testkit::{Boundary, Creasing, TriangleWeights, shared};
+use krpa_testkit::{Boundary, Creasing, TriangleWeights, data as testdata};
 
-const SHARED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared");
 
 fn krpa(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_krpa"))
@@ -31,12 +30,13 @@ fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
-fn shared(rel: &str) -> String {
-    format!("{SHARED}/{rel}")
+/// A test-data path (`tests/data/...`) as a string argument.
+fn data(rel: &str) -> String {
+    krpa_testkit::data::data_path(rel).to_string_lossy().into_owned()
 }
 
 fn osd_shapes() -> Vec<PathBuf> {
-    let mut v: Vec<PathBuf> = std::fs::read_dir(shared("osd-shapes"))
+    let mut v: Vec<PathBuf> = std::fs::read_dir(data("osd-shapes"))
         .expect("osd-shapes")
         .map(|e| e.expect("entry").path())
         .filter(|p| p.extension().is_some_and(|e| e == "obj"))
@@ -47,7 +47,7 @@ fn osd_shapes() -> Vec<PathBuf> {
 }
 
 fn production() -> Vec<PathBuf> {
-    let mut v: Vec<PathBuf> = std::fs::read_dir(shared("meshes"))
+    let mut v: Vec<PathBuf> = std::fs::read_dir(data("meshes"))
         .expect("meshes")
         .map(|e| e.expect("entry").path())
         .filter(|p| p.extension().is_some_and(|e| e == "obj"))
@@ -114,7 +114,7 @@ fn help_for_every_command() {
 
 #[test]
 fn usage_errors_exit_2() {
-    let cube = shared("osd-shapes/catmark_cube.obj");
+    let cube = data("osd-shapes/catmark_cube.obj");
     for args in [
         vec![],
         vec!["frobnicate"],
@@ -166,7 +166,7 @@ fn info_on_every_shared_mesh() {
         assert_eq!(code(&text), 0, "{p}");
         assert!(String::from_utf8_lossy(&text.stdout).contains("genus"));
     }
-    let o = krpa(&["info", &shared("osd-shapes/catmark_cube.obj"), "--json"]);
+    let o = krpa(&["info", &data("osd-shapes/catmark_cube.obj"), "--json"]);
     let j: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
     assert_eq!(
         (&j["vertices"], &j["edges"], &j["faces"], &j["genus"]),
@@ -176,13 +176,13 @@ fn info_on_every_shared_mesh() {
     assert_eq!(j["valences"]["3"], 8);
     assert_eq!(j["boundary_loops"], 0);
     // A torus has genus 1.
-    let o = krpa(&["info", &shared("osd-shapes/catmark_torus.obj"), "--json"]);
+    let o = krpa(&["info", &data("osd-shapes/catmark_torus.obj"), "--json"]);
     let j: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
     assert_eq!(j["genus"], 1);
     // Non-manifold input is described, not rejected.
     let o = krpa(&[
         "info",
-        &shared("osd-shapes/catmark_nonman_edge100.obj"),
+        &data("osd-shapes/catmark_nonman_edge100.obj"),
         "--json",
     ]);
     assert_eq!(code(&o), 0);
@@ -235,7 +235,7 @@ fn convert_round_trips_through_off_and_ply() {
     let out = dir.path().join("c.off");
     let o = krpa(&[
         "convert",
-        &shared("osd-shapes/catmark_cube_creases1.obj"),
+        &data("osd-shapes/catmark_cube_creases1.obj"),
         out.to_str().expect("path"),
     ]);
     assert_eq!(code(&o), 0);
@@ -340,7 +340,7 @@ fn every_bad_input_class_exits_3_with_one_line() {
     }
     // Files that are not there, and outputs that cannot be written.
     assert_bad_input(&krpa(&["info", "/nonexistent/x.obj"]), "missing file");
-    let cube = shared("osd-shapes/catmark_cube.obj");
+    let cube = data("osd-shapes/catmark_cube.obj");
     assert_bad_input(
         &krpa(&["convert", &cube, "/nonexistent/dir/x.off"]),
         "bad output dir",
@@ -372,7 +372,7 @@ fn what_is_not_built_yet_exits_4_after_checking_input() {
         "--levels",
         "1",
         "--limit",
-        &shared("osd-shapes/loop_cube.obj"),
+        &data("osd-shapes/loop_cube.obj"),
         "-o",
         out.to_str().expect("path"),
     ]);
@@ -437,7 +437,7 @@ fn own_split_schemes_equal_the_library() {
         let input = if input.starts_with('/') {
             input.to_string()
         } else {
-            shared(input)
+            data(input)
         };
         let out = dir.path().join(format!("{scheme}.obj"));
         let o = krpa(&[
@@ -474,7 +474,7 @@ fn own_split_schemes_equal_the_library() {
         "doo-sabin",
         "--levels",
         "1",
-        &shared("osd-shapes/catmark_cube_creases1.obj"),
+        &data("osd-shapes/catmark_cube_creases1.obj"),
         "-o",
         out.to_str().expect("path"),
     ]);
@@ -489,7 +489,7 @@ fn own_split_schemes_equal_the_library() {
         if name == "limit" {
             args.push("--limit");
         }
-        let input = shared("osd-shapes/loop_cube.obj");
+        let input = data("osd-shapes/loop_cube.obj");
         args.extend([input.as_str(), "-o", o.to_str().expect("path")]);
         assert_eq!(code(&krpa(&args)), 0, "{name}");
     }
@@ -503,12 +503,12 @@ fn own_split_schemes_equal_the_library() {
         "--levels",
         "2",
         "--limit",
-        &shared("osd-shapes/loop_cube.obj"),
+        &data("osd-shapes/loop_cube.obj"),
         "-o",
         limit.to_str().expect("path"),
     ]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
-    let (p, sizes, fv) = read(Path::new(&shared("osd-shapes/loop_cube.obj")));
+    let (p, sizes, fv) = read(Path::new(&data("osd-shapes/loop_cube.obj")));
     let levels =
         krpa_subdiv::sqrt3(&TopologyDescriptor::new(p.len(), &sizes, &fv), &p, 2).expect("refines");
     let want = krpa_subdiv::sqrt3_limit(&levels[2]).expect("closed");
@@ -535,7 +535,7 @@ fn own_split_schemes_equal_the_library() {
             scheme,
             "--levels",
             "1",
-            &shared("osd-shapes/catmark_cube.obj"),
+            &data("osd-shapes/catmark_cube.obj"),
             "-o",
             out.to_str().expect("path"),
         ]);
@@ -545,7 +545,7 @@ fn own_split_schemes_equal_the_library() {
 
 /// krpa-subdiv's options for a shape as OpenSubdiv's regression runs it (from the test
 /// kit's own reader, independent of the binary's tag handling).
-fn library_options(s: &shared::Shape) -> Options {
+fn library_options(s: &testdata::Shape) -> Options {
     Options {
         boundary: match s.boundary_or_default() {
             Boundary::None => BoundaryInterpolation::None,
@@ -566,7 +566,7 @@ fn library_options(s: &shared::Shape) -> Options {
 /// The library's refinement of a shape: (positions of the last level, or their limit; face
 /// sizes; face vertices; holes).
 fn library(
-    s: &shared::Shape,
+    s: &testdata::Shape,
     kind: SchemeKind,
     levels: usize,
     limit: bool,
@@ -641,8 +641,8 @@ fn subdivide_equals_the_library_on_osd_shapes() {
     let out = dir.path().join("o.obj");
     let out_s = out.to_str().expect("path");
     for (name, scheme) in LIBRARY_SHAPES {
-        let input = shared(&format!("osd-shapes/{name}.obj"));
-        let shape = shared::load_obj(Path::new(&input)).expect("shape");
+        let input = data(&format!("osd-shapes/{name}.obj"));
+        let shape = testdata::load_obj(Path::new(&input)).expect("shape");
         for levels in [1usize, 2] {
             for limit in [false, true] {
                 if limit && levels == 1 {
@@ -657,7 +657,7 @@ fn subdivide_equals_the_library_on_osd_shapes() {
                 let o = krpa(&args);
                 assert_eq!(code(&o), 0, "{name} {levels}: {}", stderr(&o));
                 assert!(o.stderr.is_empty(), "{name}: {}", stderr(&o));
-                let got = shared::load_obj(&out).expect("output reads");
+                let got = testdata::load_obj(&out).expect("output reads");
                 let (pos, sizes, fv, holes) = library(&shape, scheme_kind(scheme), levels, limit);
                 let what = format!("{name} {scheme} level {levels} limit {limit}");
                 assert_eq!(got.soup.face_sizes, sizes, "{what}: face sizes");
@@ -687,7 +687,7 @@ fn the_output_tags_continue_the_surface() {
         ("loop_cube_creases1", "loop"),
         ("loop_triangle_edgenone", "loop"),
     ] {
-        let input = shared(&format!("osd-shapes/{name}.obj"));
+        let input = data(&format!("osd-shapes/{name}.obj"));
         let run = |levels: &str, i: &str, o: &str| {
             let r = krpa(&[
                 "subdivide",
@@ -704,8 +704,8 @@ fn the_output_tags_continue_the_surface() {
         run("2", &input, &p("two.obj"));
         run("1", &input, &p("one.obj"));
         run("1", &p("one.obj"), &p("again.obj"));
-        let a = shared::load_obj(Path::new(&p("two.obj"))).expect("two");
-        let b = shared::load_obj(Path::new(&p("again.obj"))).expect("again");
+        let a = testdata::load_obj(Path::new(&p("two.obj"))).expect("two");
+        let b = testdata::load_obj(Path::new(&p("again.obj"))).expect("again");
         compare_meshes(&a.soup, &b.soup, 1e-12).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert_eq!(a.soup.holes.len(), b.soup.holes.len(), "{name}: holes");
     }
@@ -733,7 +733,7 @@ fn subdivide_stats_is_one_json_line_with_counts_and_phase_times() {
             Some(f) => args.push(f),
             None => {}
         }
-        let cube = shared("osd-shapes/catmark_cube.obj");
+        let cube = data("osd-shapes/catmark_cube.obj");
         args.extend([cube.as_str(), "-o", out.to_str().expect("path")]);
         let o = krpa(&args);
         assert_eq!(code(&o), 0, "{}", stderr(&o));
@@ -778,7 +778,7 @@ fn subdivide_rejects_what_the_scheme_cannot_take() {
         "loop",
         "--levels",
         "1",
-        &shared("osd-shapes/catmark_cube.obj"),
+        &data("osd-shapes/catmark_cube.obj"),
         "-o",
         out_s,
     ]);
@@ -797,7 +797,7 @@ fn subdivide_rejects_what_the_scheme_cannot_take() {
         "catmull-clark",
         "--levels",
         "10",
-        &shared("osd-shapes/catmark_car.obj"),
+        &data("osd-shapes/catmark_car.obj"),
         "-o",
         out_s,
     ]);
@@ -866,7 +866,7 @@ fn subdivide_rejects_what_the_scheme_cannot_take() {
 fn subdivide_flags_override_tags_and_off_drops_holes() {
     let dir = tempfile::tempdir().expect("tempdir");
     let out = dir.path().join("o.obj");
-    let input = shared("osd-shapes/catmark_edgenone.obj");
+    let input = data("osd-shapes/catmark_edgenone.obj");
     let o = krpa(&[
         "subdivide",
         "--scheme",
@@ -882,17 +882,17 @@ fn subdivide_flags_override_tags_and_off_drops_holes() {
         out.to_str().expect("path"),
     ]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
-    let got = shared::load_obj(&out).expect("reads");
+    let got = testdata::load_obj(&out).expect("reads");
     assert_eq!(got.boundary, Some(Boundary::EdgeAndCorner));
     assert_eq!(got.creasing, Some(Creasing::Chaikin));
-    let mut shape = shared::load_obj(Path::new(&input)).expect("shape");
+    let mut shape = testdata::load_obj(Path::new(&input)).expect("shape");
     shape.boundary = Some(Boundary::EdgeAndCorner);
     shape.creasing = Some(Creasing::Chaikin);
     let (pos, _, fv, _) = library(&shape, SchemeKind::CatmullClark, 1, false);
     assert_eq!(got.soup.face_indices, fv);
     compare_points(&got.soup.positions, &pos, 1e-12, Some(shape.soup.scale())).expect("positions");
     // Holes: OBJ keeps the refined hole faces with their tag, OFF leaves them out.
-    let hole = shared("osd-shapes/catmark_hole_test1.obj");
+    let hole = data("osd-shapes/catmark_hole_test1.obj");
     let off = dir.path().join("h.off");
     for o in [&out, &off] {
         let r = krpa(&[
@@ -907,7 +907,7 @@ fn subdivide_flags_override_tags_and_off_drops_holes() {
         ]);
         assert_eq!(code(&r), 0, "{}", stderr(&r));
     }
-    let with = shared::load_obj(&out).expect("obj");
+    let with = testdata::load_obj(&out).expect("obj");
     assert!(!with.soup.holes.is_empty());
     let (_, off_sizes, _) = read(&off);
     assert_eq!(
@@ -922,7 +922,7 @@ fn render_writes_a_png_of_the_requested_size() {
     let out = dir.path().join("r.png");
     let o = krpa(&[
         "render",
-        &shared("osd-shapes/catmark_cube_creases1.obj"),
+        &data("osd-shapes/catmark_cube_creases1.obj"),
         "-o",
         out.to_str().expect("path"),
         "--wireframe",
@@ -946,7 +946,7 @@ fn render_writes_a_png_of_the_requested_size() {
     // Subdivided first: the smooth cube leaves the image corner white and fills the middle.
     let o = krpa(&[
         "render",
-        &shared("osd-shapes/catmark_cube.obj"),
+        &data("osd-shapes/catmark_cube.obj"),
         "-o",
         out.to_str().expect("path"),
         "--scheme",
@@ -965,7 +965,7 @@ fn render_writes_a_png_of_the_requested_size() {
     for (scheme, exit) in [("loop", 3), ("kobbelt", 3)] {
         let o = krpa(&[
             "render",
-            &shared("osd-shapes/catmark_cube.obj"),
+            &data("osd-shapes/catmark_cube.obj"),
             "-o",
             out.to_str().expect("path"),
             "--scheme",

@@ -209,7 +209,7 @@ impl SurfaceMesh {
     }
 
     /// Number of creases: interior edges with sharpness > 0 (boundary edges are not
-    /// counted, as in the tables of `../shared/meshes/README.md`).
+    /// counted, as in the tables of `tests/data/meshes/README.md` of the repository).
     pub fn crease_count(&self) -> usize {
         self.edges()
             .filter(|&e| !self.is_boundary_edge(e) && self.edge_sharpness(e) > 0.0)

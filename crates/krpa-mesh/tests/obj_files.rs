@@ -4,11 +4,11 @@ use krpa_mesh::obj::{parse_obj, parse_obj_bytes, read_obj, write_obj};
 use krpa_mesh::tags::{CreaseMethod, InterpolateBoundary, TriangleSubdivision};
 use krpa_mesh::{FileErrorKind, MeshError};
 
-const SHARED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared");
+use krpa_testkit::data::data_path;
 
 fn osd_shapes() -> Vec<std::path::PathBuf> {
-    let mut v: Vec<_> = std::fs::read_dir(format!("{SHARED}/osd-shapes"))
-        .expect("../shared/osd-shapes must exist beside the repository")
+    let mut v: Vec<_> = std::fs::read_dir(data_path("osd-shapes"))
+        .expect("tests/data/osd-shapes is part of the repository")
         .map(|e| e.unwrap().path())
         .filter(|p| p.extension().is_some_and(|x| x == "obj"))
         .collect();
@@ -41,7 +41,7 @@ fn osd_shapes_read_and_round_trip() {
 }
 
 /// Tag lines of catmark_hole_test and of hand-written examples parse as the README of
-/// ../shared/osd-shapes describes them.
+/// tests/data/osd-shapes describes them.
 #[test]
 fn tag_lines_follow_the_osd_readme() {
     let text = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n\

@@ -4,7 +4,7 @@ use krpa_mesh::formats::{parse_off, parse_ply, write_off, write_ply};
 use krpa_mesh::obj::read_obj;
 use krpa_mesh::{FileErrorKind, MeshError};
 
-const SHARED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared");
+use krpa_testkit::data::data_path;
 
 fn kind(e: MeshError) -> FileErrorKind {
     match e {
@@ -13,10 +13,10 @@ fn kind(e: MeshError) -> FileErrorKind {
     }
 }
 
-/// Bigguy (../shared/meshes) written as OFF, ASCII PLY and binary PLY reads back exactly.
+/// Bigguy (tests/data/meshes) written as OFF, ASCII PLY and binary PLY reads back exactly.
 #[test]
 fn off_and_ply_round_trip_a_production_mesh() {
-    let d = read_obj(format!("{SHARED}/meshes/Bigguy.obj")).unwrap();
+    let d = read_obj(data_path("meshes/Bigguy.obj")).unwrap();
     let mut off = Vec::new();
     write_off(&mut off, &d).unwrap();
     let back = parse_off(&off, "b.off").unwrap();

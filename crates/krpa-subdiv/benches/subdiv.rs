@@ -78,10 +78,8 @@ impl Case {
 }
 
 fn mesh(name: &str) -> Case {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../../shared/meshes")
-        .join(format!("{name}.obj"));
-    let shape = krpa_testkit::shared::load_obj(&path).expect("shared mesh");
+    let path = krpa_testkit::data::data_path(&format!("meshes/{name}.obj"));
+    let shape = krpa_testkit::data::load_obj(&path).expect("production mesh");
     Case::new(shape.soup)
 }
 

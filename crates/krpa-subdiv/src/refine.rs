@@ -1693,7 +1693,7 @@ mod tests {
     /// OpenSubdiv regression shape under both creasing methods and every boundary mode.
     #[test]
     fn rules_from_the_parent_equal_rules_from_the_child() {
-        let shapes = krpa_testkit::shared::osd_shapes().expect("osd-shapes");
+        let shapes = krpa_testkit::data::osd_shapes().expect("osd-shapes");
         let mut compared = 0;
         for shape in &shapes {
             let scheme = match shape.scheme {

@@ -10,7 +10,7 @@ use krpa_mesh::tags::{CreaseMethod, InterpolateBoundary};
 use krpa_mesh::{FaceId, SurfaceMesh, VertexId};
 use krpa_scheme::SchemeKind;
 use krpa_subdiv::{MeshTopology, PrimvarRefiner, Refiner};
-use krpa_testkit::{shared, strategies as st};
+use krpa_testkit::{data, strategies as st};
 use proptest::prelude::*;
 
 fn read_mesh(path: &std::path::Path) -> Option<SurfaceMesh> {
@@ -43,7 +43,7 @@ fn soup_of(t: &MeshTopology) -> MeshSoup {
     }
 }
 
-fn soup_scheme(s: &shared::Shape) -> (Scheme, SchemeKind) {
+fn soup_scheme(s: &data::Shape) -> (Scheme, SchemeKind) {
     let k = s.scheme.unwrap_or(Scheme::CatmullClark);
     (k, common::kind(k))
 }
@@ -111,7 +111,7 @@ fn continues(name: &str, mesh: &SurfaceMesh, kind: SchemeKind) -> Result<(), Str
 
 #[test]
 fn obj_meshes_refine_as_their_soups() {
-    let dir = shared::shared_dir();
+    let dir = data::data_dir();
     let mut paths: Vec<_> = std::fs::read_dir(dir.join("osd-shapes"))
         .unwrap()
         .chain(std::fs::read_dir(dir.join("meshes")).unwrap())
@@ -122,7 +122,7 @@ fn obj_meshes_refine_as_their_soups() {
     let mut failures = Vec::new();
     let mut compared = 0;
     for path in &paths {
-        let shape = shared::load_obj(path).unwrap();
+        let shape = data::load_obj(path).unwrap();
         let Some(mesh) = read_mesh(path) else {
             continue;
         };
@@ -182,7 +182,7 @@ fn topology_of_soup(s: &MeshSoup) -> MeshTopology {
 
 #[test]
 fn mesh_to_level_0_to_mesh_is_the_identity() {
-    let path = shared::shared_dir().join("meshes").join("Car.obj");
+    let path = data::data_dir().join("meshes").join("Car.obj");
     let mut mesh = read_mesh(&path).unwrap();
     mesh.set_hole(FaceId(7), true);
     mesh.set_vertex_sharpness(VertexId(11), 2.5).unwrap();
@@ -230,10 +230,10 @@ fn mesh_to_level_0_to_mesh_is_the_identity() {
 
 #[test]
 fn exported_levels_continue_the_surface_on_osd_shapes() {
-    let dir = shared::shared_dir().join("osd-shapes");
+    let dir = data::data_dir().join("osd-shapes");
     let mut failures = Vec::new();
     let mut compared = 0;
-    for shape in shared::osd_shapes().unwrap() {
+    for shape in data::osd_shapes().unwrap() {
         // Shapes up to 200 faces (all but the poles, the handed shapes and the chess men).
         // The two faces of catmark_val2_back2back coincide: matching by position cannot
         // tell their vertices apart.

@@ -4,11 +4,11 @@ mod common;
 
 use ffi_ref::{OsdOptions, Scheme};
 use krpa_subdiv::PrimvarRefiner;
-use krpa_testkit::shared;
+use krpa_testkit::data;
 
 #[test]
 fn osd_shapes_limit_positions_and_tangents_levels_0_to_2() {
-    let shapes = shared::osd_shapes().expect("osd-shapes");
+    let shapes = data::osd_shapes().expect("osd-shapes");
     let mut failures = Vec::new();
     let mut compared = 0;
     for s in &shapes {

@@ -6,9 +6,9 @@
 mod common;
 
 use ffi_ref::{Boundary, Creasing, OsdOptions, Scheme};
-use krpa_testkit::shared;
+use krpa_testkit::data;
 
-fn own_options(s: &shared::Shape) -> OsdOptions {
+fn own_options(s: &data::Shape) -> OsdOptions {
     let mut o = OsdOptions::new(
         s.scheme.unwrap_or(Scheme::CatmullClark),
         s.boundary_or_default(),
@@ -24,7 +24,7 @@ fn own_options(s: &shared::Shape) -> OsdOptions {
 
 #[test]
 fn osd_shapes_with_their_own_tags_levels_1_to_3() {
-    let shapes = shared::osd_shapes().expect("osd-shapes");
+    let shapes = data::osd_shapes().expect("osd-shapes");
     let mut failures = Vec::new();
     let mut compared = 0;
     for s in &shapes {
@@ -47,7 +47,7 @@ fn osd_shapes_with_their_own_tags_levels_1_to_3() {
 
 #[test]
 fn osd_shapes_under_every_boundary_mode_and_crease_method() {
-    let shapes = shared::osd_shapes().expect("osd-shapes");
+    let shapes = data::osd_shapes().expect("osd-shapes");
     let mut failures = Vec::new();
     let mut compared = 0;
     for s in &shapes {

@@ -4,11 +4,11 @@ mod common;
 
 use ffi_ref::{Boundary, OsdOptions, Scheme};
 use krpa_subdiv::{PrimvarRefiner, StencilTable};
-use krpa_testkit::shared;
+use krpa_testkit::data;
 
 #[test]
 fn stencils_equal_interpolation_and_opensubdiv() {
-    let shapes = shared::osd_shapes().expect("osd-shapes");
+    let shapes = data::osd_shapes().expect("osd-shapes");
     let mut failures = Vec::new();
     for s in shapes.iter().filter(|s| s.soup.num_faces() < 2000) {
         let o = OsdOptions::new(

@@ -1,5 +1,5 @@
 //! The schemes with their own splits on real meshes: every manifold shape of
-//! `../shared/osd-shapes` and the production meshes of `../shared/meshes` (geometry only;
+//! `tests/data/osd-shapes` and the production meshes of `tests/data/meshes` (geometry only;
 //! their tags are for OpenSubdiv's schemes) against the oracles: Doo-Sabin = CGAL and
 //! mid-edge = OpenMesh's midpoint on all of them, sqrt(3) = OpenMesh = CGAL and the modified
 //! butterfly = OpenMesh on the triangle meshes; two steps (one for the production meshes),
@@ -23,7 +23,7 @@ use ffi_ref::cgal::{self, CgalScheme};
 use ffi_ref::openmesh::{self, OmScheme};
 use krpa_subdiv::{butterfly, doo_sabin, mid_edge, sqrt3};
 use krpa_testkit::compare::compare_meshes;
-use krpa_testkit::shared;
+use krpa_testkit::data;
 
 const TOL: f64 = 1e-12;
 
@@ -125,7 +125,7 @@ fn check(name: &str, s: &MeshSoup, steps: u32) -> Vec<String> {
 
 #[test]
 fn osd_shapes_equal_the_oracles() {
-    let shapes = shared::osd_shapes().expect("osd-shapes");
+    let shapes = data::osd_shapes().expect("osd-shapes");
     let mut failures = Vec::new();
     let (mut polygons, mut triangles, mut poles) = (0, 0, 0);
     for shape in &shapes {
@@ -154,7 +154,7 @@ fn osd_shapes_equal_the_oracles() {
 
 #[test]
 fn production_meshes_equal_the_oracles() {
-    let meshes = shared::production_meshes().expect("meshes");
+    let meshes = data::production_meshes().expect("meshes");
     let mut failures = Vec::new();
     let mut compared = 0;
     for shape in &meshes {

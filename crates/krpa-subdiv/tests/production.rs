@@ -1,4 +1,4 @@
-//! The production meshes of `../shared/meshes` (converted from jdupuy/HalfedgeCatmullClark,
+//! The production meshes of `tests/data/meshes` (converted from jdupuy/HalfedgeCatmullClark,
 //! see its README) refined by Catmull-Clark to levels 1-3 under edge-only and
 //! edge-and-corner boundaries, with their crease tags: equal to OpenSubdiv 3.5 face for face
 //! (index for index) and in positions to 1e-12 of the bounding-box diagonal. ArmorGuy, whose
@@ -7,17 +7,17 @@
 mod common;
 
 use ffi_ref::{Boundary, Creasing, OsdOptions};
-use krpa_testkit::shared;
+use krpa_testkit::data;
 
 fn check(name: &str) {
     check_with(name, Creasing::Uniform);
 }
 
 fn check_with(name: &str, creasing: Creasing) {
-    let path = shared::shared_dir()
+    let path = data::data_dir()
         .join("meshes")
         .join(format!("{name}.obj"));
-    let shape = shared::load_obj(&path).expect("production mesh");
+    let shape = data::load_obj(&path).expect("production mesh");
     assert!(
         shape.soup.num_faces() > 700,
         "{name}: {} faces",
@@ -62,7 +62,7 @@ fn armorguy_chaikin_levels_1_to_3() {
 
 #[test]
 fn all_production_meshes_are_tested() {
-    let names: Vec<String> = shared::production_meshes()
+    let names: Vec<String> = data::production_meshes()
         .expect("production meshes")
         .into_iter()
         .map(|s| s.name)

@@ -10,8 +10,8 @@
 //!   corners.
 //! * [`compare`]: order-independent mesh comparison (nearest-neighbour vertex match plus face
 //!   match) with tolerances relative to the bounding box.
-//! * [`shared`]: loaders for `../shared/osd-shapes` (OpenSubdiv's regression shapes) and
-//!   `../shared/meshes` (production meshes), with their tags.
+//! * [`data`]: the repository's test data under `tests/data` (OpenSubdiv's regression shapes,
+//!   production meshes, production meshes with UV seams) and its loaders, with their tags.
 //!
 //! ```
 //! use krpa_testkit::{compare, shapes};
@@ -27,7 +27,7 @@
 
 pub mod compare;
 pub mod shapes;
-pub mod shared;
+pub mod data;
 mod soup;
 pub mod strategies;
 

@@ -1,5 +1,8 @@
-//! Loaders for the shared test data beside the repository: `../shared/osd-shapes` (the 122
-//! OpenSubdiv regression shapes) and `../shared/meshes` (production meshes with creases).
+//! The repository's own test data, `tests/data/` at the workspace root, and its loaders:
+//! `osd-shapes` (the 122 OpenSubdiv regression shapes, with OpenSubdiv's LICENSE and NOTICE),
+//! `meshes` (production meshes with creases) and `meshes-uv` (three of them with their real
+//! UV seams). Every test and benchmark finds the data through [`data_dir`] or [`data_path`];
+//! nothing reads files outside the repository.
 //!
 //! The OBJ reader here is deliberately small and independent of krpa-mesh's (so that the two
 //! can check each other): `v` lines, `f` lines (1-based or negative indices, `v/vt/vn`
@@ -7,7 +10,7 @@
 //! skipped.
 //!
 //! ```
-//! use krpa_testkit::shared::parse_obj;
+//! use krpa_testkit::data::parse_obj;
 //! use krpa_testkit::{Boundary, Creasing};
 //!
 //! let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n\
@@ -80,9 +83,24 @@ pub enum LoadError {
     },
 }
 
-/// `<repo>/../shared`, found from this crate's manifest directory.
-pub fn shared_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared")
+/// `<workspace>/tests/data`, found from this crate's manifest directory.
+///
+/// ```
+/// assert!(krpa_testkit::data::data_dir().join("osd-shapes/catmark_cube.obj").is_file());
+/// ```
+pub fn data_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/data")
+}
+
+/// A file or folder of the test data by its path relative to [`data_dir`], e.g.
+/// `"osd-shapes/catmark_cube.obj"` or `"meshes/T-Rex.obj"`.
+///
+/// ```
+/// let p = krpa_testkit::data::data_path("meshes/README.md");
+/// assert!(p.is_file());
+/// ```
+pub fn data_path(rel: &str) -> PathBuf {
+    data_dir().join(rel)
 }
 
 /// Parses OBJ text with OpenSubdiv tags.
@@ -280,14 +298,21 @@ fn load_dir(dir: &Path) -> Result<Vec<Shape>, LoadError> {
     paths.iter().map(|p| load_obj(p)).collect()
 }
 
-/// All shapes of `../shared/osd-shapes`, sorted by name.
+/// All shapes of `tests/data/osd-shapes`, sorted by name.
 pub fn osd_shapes() -> Result<Vec<Shape>, LoadError> {
-    load_dir(&shared_dir().join("osd-shapes"))
+    load_dir(&data_path("osd-shapes"))
 }
 
-/// All production meshes of `../shared/meshes`, sorted by name.
+/// All production meshes of `tests/data/meshes`, sorted by name.
 pub fn production_meshes() -> Result<Vec<Shape>, LoadError> {
-    load_dir(&shared_dir().join("meshes"))
+    load_dir(&data_path("meshes"))
+}
+
+/// The production meshes with real UV seams, `tests/data/meshes-uv` (ArmorGuy, Bigguy and
+/// T-Rex), sorted by name. This loader keeps positions, faces and tags; the UVs are read by
+/// the face-varying tests themselves.
+pub fn uv_meshes() -> Result<Vec<Shape>, LoadError> {
+    load_dir(&data_path("meshes-uv"))
 }
 
 #[cfg(test)]
@@ -324,6 +349,18 @@ mod tests {
             (10022, 8639, 7101)
         );
         assert_eq!(armor.soup.edges().len(), 18211);
+    }
+
+    #[test]
+    fn uv_meshes_match_the_production_meshes() {
+        let uv = uv_meshes().unwrap();
+        let names: Vec<&str> = uv.iter().map(|s| s.name.as_str()).collect();
+        assert_eq!(names, ["ArmorGuy", "Bigguy", "T-Rex"]);
+        let plain = production_meshes().unwrap();
+        for s in &uv {
+            let p = plain.iter().find(|p| p.name == s.name).unwrap();
+            assert_eq!(s.soup, p.soup, "{}", s.name);
+        }
     }
 
     #[test]

@@ -3,7 +3,7 @@
 use krpa_mesh::obj::{parse_obj, read_obj, write_obj};
 use krpa_mesh::{BuildOptions, MeshError, SurfaceMesh};
 
-const SHARED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared");
+use krpa_testkit::data::data_path;
 
 /// Shapes that plain building rejects: edges of more than two faces, faces that repeat a
 /// vertex, inconsistent orientation or fans touching at a vertex.
@@ -39,13 +39,13 @@ const REJECTED_EVEN_SPLIT: &[&str] = &[
     "loop_val2_interior.obj",
 ];
 
-/// Every shape in ../shared/osd-shapes builds into a valid half-edge mesh (the non-manifold
+/// Every shape in tests/data/osd-shapes builds into a valid half-edge mesh (the non-manifold
 /// ones with vertex splitting, after checking that plain building reports the documented
 /// error), converts back to OBJ, writes, re-reads identically and rebuilds to the same
 /// counts.
 #[test]
 fn osd_shapes_build_write_and_reread() {
-    let mut paths: Vec<_> = std::fs::read_dir(format!("{SHARED}/osd-shapes"))
+    let mut paths: Vec<_> = std::fs::read_dir(data_path("osd-shapes"))
         .unwrap()
         .map(|e| e.unwrap().path())
         .filter(|p| p.extension().is_some_and(|x| x == "obj"))
@@ -143,7 +143,7 @@ struct Row {
     euler: i64,
 }
 
-/// The table of ../shared/meshes/README.md.
+/// The table of tests/data/meshes/README.md.
 const TABLE: &[Row] = &[
     Row {
         name: "ArmorGuy",
@@ -267,11 +267,11 @@ const TABLE: &[Row] = &[
     },
 ];
 
-/// Counts of the eight production meshes match the table in ../shared/meshes/README.md.
+/// Counts of the eight production meshes match the table in tests/data/meshes/README.md.
 #[test]
 fn production_meshes_match_readme_table() {
     for row in TABLE {
-        let d = read_obj(format!("{SHARED}/meshes/{}.obj", row.name)).unwrap();
+        let d = read_obj(data_path(&format!("meshes/{}.obj", row.name))).unwrap();
         let (m, report) = SurfaceMesh::from_obj(&d, BuildOptions::default())
             .unwrap_or_else(|e| panic!("{}: {e}", row.name));
         m.validate().unwrap();
