@@ -32,7 +32,6 @@ use ffi_ref::{Boundary, MeshSoup, OsdOptions};
 use krpa_scheme::{Options, SchemeKind};
 use krpa_subdiv::{PrimvarRefiner, Refiner, StencilTable, TopologyDescriptor};
 use std::hint::black_box;
-use std::path::Path;
 
 struct Case {
     soup: MeshSoup,
