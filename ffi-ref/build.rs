@@ -52,6 +52,7 @@ fn main() {
         .files([
             "shim/common.cpp",
             "shim/osd.cpp",
+            "shim/osd_fvar.cpp",
             "shim/openmesh.cpp",
             "shim/cgal.cpp",
         ])

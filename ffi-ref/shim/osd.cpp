@@ -23,42 +23,19 @@ namespace {
 
 using krpa::Point3;
 
-// Far reports topology errors through a process-wide callback; we route them into a
-// thread-local buffer so that the refiner factory's nullptr comes back with its reason.
-std::string& far_errors() {
-    thread_local std::string text;
-    return text;
-}
-
-void on_far_error(Far::ErrorType, const char* message) {
-    std::string& t = far_errors();
-    if (!t.empty()) t += "; ";
-    t += message ? message : "(no message)";
-}
-
-void on_far_warning(const char*) {}
-
-void install_callbacks() {
-    static std::once_flag once;
-    std::call_once(once, [] {
-        Far::SetErrorCallback(on_far_error);
-        Far::SetWarningCallback(on_far_warning);
-    });
-}
-
 using Refiner = std::unique_ptr<Far::TopologyRefiner>;
 
 Refiner make_refiner(const krpa_topology* t, const krpa_osd_options* o) {
     krpa::check_topology(t);
     if (o == nullptr) throw krpa::Rejected{"null options"};
-    install_callbacks();
-    far_errors().clear();
+    krpa::install_far_callbacks();
+    krpa::far_errors().clear();
     using Desc = Far::TopologyDescriptor;
     Desc d = krpa::osd_descriptor(*t);
     Far::TopologyRefinerFactory<Desc>::Options fo(krpa::osd_scheme(o->scheme), krpa::osd_sdc_options(*o));
     Far::TopologyRefiner* r = Far::TopologyRefinerFactory<Desc>::Create(d, fo);
     if (r == nullptr) {
-        std::string why = far_errors().empty() ? "unspecified" : far_errors();
+        std::string why = krpa::far_errors().empty() ? "unspecified" : krpa::far_errors();
         throw krpa::Rejected{"OpenSubdiv rejected the topology: " + why};
     }
     return Refiner(r);
@@ -72,7 +49,8 @@ void refine_uniform(Far::TopologyRefiner& r, int32_t level) {
     Far::TopologyRefiner::UniformOptions uo(level);
     uo.fullTopologyInLastLevel = true;
     r.RefineUniform(uo);
-    if (!far_errors().empty()) throw krpa::Rejected{"OpenSubdiv refinement failed: " + far_errors()};
+    if (!krpa::far_errors().empty())
+        throw krpa::Rejected{"OpenSubdiv refinement failed: " + krpa::far_errors()};
 }
 
 // Positions of every level, level 0 first.

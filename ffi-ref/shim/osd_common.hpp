@@ -6,15 +6,41 @@
 
 #include "common.hpp"
 
+#include <opensubdiv/far/error.h>
 #include <opensubdiv/far/topologyDescriptor.h>
 #include <opensubdiv/sdc/options.h>
 #include <opensubdiv/sdc/types.h>
 
+#include <mutex>
 #include <string>
 
 namespace krpa {
 
 using namespace OpenSubdiv;
+
+// Far reports topology errors through a process-wide callback; the shim routes them into a
+// thread-local buffer so that a factory's nullptr comes back with its reason. One buffer and
+// one installation for every translation unit (inline functions have one instance).
+inline std::string& far_errors() {
+    thread_local std::string text;
+    return text;
+}
+
+inline void on_far_error(Far::ErrorType, const char* message) {
+    std::string& t = far_errors();
+    if (!t.empty()) t += "; ";
+    t += message ? message : "(no message)";
+}
+
+inline void on_far_warning(const char*) {}
+
+inline void install_far_callbacks() {
+    static std::once_flag once;
+    std::call_once(once, [] {
+        Far::SetErrorCallback(on_far_error);
+        Far::SetWarningCallback(on_far_warning);
+    });
+}
 
 // Three packed doubles with the Clear / AddWithWeight interface Far's templates call.
 struct Point3 {

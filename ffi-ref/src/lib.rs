@@ -31,6 +31,7 @@ mod raw;
 mod sys;
 
 pub mod cgal;
+pub mod fvar;
 pub mod openmesh;
 pub mod osd;
 pub mod osd_bench;

@@ -1,0 +1,239 @@
+//! Face-varying data through OpenSubdiv 3.5's Far: one channel (UVs or any three-component
+//! value) with its own value index per face-vertex, refined with the vertex topology under one
+//! of Sdc's six linear-interpolation modes, interpolated level by level
+//! (`PrimvarRefiner::InterpolateFaceVarying`) and taken to the limit
+//! (`PrimvarRefiner::LimitFaceVarying`). The oracle for krpa's face-varying channels.
+//!
+//! ```
+//! use ffi_ref::fvar::{self, FVarChannel, FVarMode};
+//! use ffi_ref::{Boundary, OsdOptions};
+//! use krpa_testkit::shapes;
+//!
+//! // The cube with one UV value per face-vertex (every edge a seam), mode "all": the refined
+//! // UVs stay bilinear, so every level-1 value lies in the unit square.
+//! let cube = shapes::cube();
+//! let n = cube.face_indices.len();
+//! let values: Vec<[f64; 2]> = (0..n).map(|k| [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]][k % 4]).collect();
+//! let channel = FVarChannel { mode: FVarMode::All, values, indices: (0..n as u32).collect() };
+//! let levels = fvar::refine(&cube, &OsdOptions::catmull_clark(Boundary::EdgeOnly), &channel, 1).unwrap();
+//! assert_eq!(levels.len(), 2);
+//! assert_eq!(levels[1].indices.len(), 4 * 24);
+//! assert!(levels[1].values.iter().all(|uv| (0.0..=1.0).contains(&uv[0]) && (0.0..=1.0).contains(&uv[1])));
+//! ```
+#![allow(unsafe_code)]
+
+use crate::raw;
+use crate::sys::{KrpaResult, OsdOptions as SysOptions, Topology};
+use crate::{FfiError, Library, MeshSoup, OsdOptions};
+use std::ffi::c_int;
+
+const LIB: Library = Library::OpenSubdiv;
+
+/// Sdc's face-varying linear-interpolation modes (`Sdc::Options::FVarLinearInterpolation`),
+/// in OpenSubdiv's order (the `facevaryinginterpolateboundary` tag values 0 to 5).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum FVarMode {
+    /// Smooth everywhere, boundaries included (`FVAR_LINEAR_NONE`).
+    None,
+    /// Sharpen corners only (`FVAR_LINEAR_CORNERS_ONLY`).
+    CornersOnly,
+    /// Corners plus junctions of more than two seams (`FVAR_LINEAR_CORNERS_PLUS1`).
+    CornersPlus1,
+    /// As plus-one, and propagate corners (`FVAR_LINEAR_CORNERS_PLUS2`).
+    CornersPlus2,
+    /// Sharpen every fvar boundary (`FVAR_LINEAR_BOUNDARIES`).
+    Boundaries,
+    /// Bilinear everywhere (`FVAR_LINEAR_ALL`, Sdc's default).
+    All,
+}
+
+impl FVarMode {
+    /// All six modes, in tag order.
+    pub const ALL: [FVarMode; 6] = [
+        FVarMode::None,
+        FVarMode::CornersOnly,
+        FVarMode::CornersPlus1,
+        FVarMode::CornersPlus2,
+        FVarMode::Boundaries,
+        FVarMode::All,
+    ];
+
+    fn code(self) -> i32 {
+        match self {
+            FVarMode::None => 0,
+            FVarMode::CornersOnly => 1,
+            FVarMode::CornersPlus1 => 2,
+            FVarMode::CornersPlus2 => 3,
+            FVarMode::Boundaries => 4,
+            FVarMode::All => 5,
+        }
+    }
+}
+
+/// One face-varying channel of two-component values (UVs).
+#[derive(Clone, Debug, PartialEq)]
+pub struct FVarChannel {
+    /// The interpolation mode.
+    pub mode: FVarMode,
+    /// The channel's values.
+    pub values: Vec<[f64; 2]>,
+    /// One value index per face-vertex, in the soup's `face_indices` order.
+    pub indices: Vec<u32>,
+}
+
+/// One level of a refined channel.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FVarLevel {
+    /// The values of the level.
+    pub values: Vec<[f64; 2]>,
+    /// One value index per face-vertex of the level (faces in OpenSubdiv's level order).
+    pub indices: Vec<u32>,
+}
+
+/// What [`refine_with_limit`] returns.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FVarRefinement {
+    /// Levels `0..=level`.
+    pub levels: Vec<FVarLevel>,
+    /// `LimitFaceVarying` of the last level's values (one per value of that level).
+    pub limit: Vec<[f64; 2]>,
+    /// Per vertex of the last level: whether its face-varying topology differs from the
+    /// vertex topology (`!DoesVertexFVarTopologyMatch`: a seam or fvar-boundary vertex).
+    pub mismatch: Vec<bool>,
+}
+
+#[repr(C)]
+struct SysChannel {
+    mode: i32,
+    num_values: i32,
+    values: *const f64,
+    value_indices: *const i32,
+}
+
+unsafe extern "C" {
+    fn krpa_osd_fvar_refine(
+        t: *const Topology,
+        o: *const SysOptions,
+        c: *const SysChannel,
+        level: i32,
+        limit: i32,
+        out: *mut *mut KrpaResult,
+    ) -> c_int;
+}
+
+fn bad(message: String) -> FfiError {
+    FfiError::BadArgument {
+        library: LIB,
+        message,
+    }
+}
+
+fn run(
+    soup: &MeshSoup,
+    options: &OsdOptions,
+    channel: &FVarChannel,
+    level: u32,
+    limit: bool,
+) -> Result<FVarRefinement, FfiError> {
+    soup.validate()?;
+    if level > 8 {
+        return Err(bad(format!("fvar level {level} is above 8")));
+    }
+    if channel.indices.len() != soup.face_indices.len() {
+        return Err(bad(format!(
+            "{} fvar indices for {} face-vertices",
+            channel.indices.len(),
+            soup.face_indices.len()
+        )));
+    }
+    if channel.values.len() > i32::MAX as usize {
+        return Err(bad("too many fvar values".into()));
+    }
+    if let Some(k) = channel
+        .indices
+        .iter()
+        .position(|&i| i as usize >= channel.values.len())
+    {
+        return Err(bad(format!(
+            "fvar index at face-vertex {k} is out of range"
+        )));
+    }
+    let values: Vec<f64> = channel
+        .values
+        .iter()
+        .flat_map(|v| [v[0], v[1], 0.0])
+        .collect();
+    let indices: Vec<i32> = channel.indices.iter().map(|&i| i as i32).collect();
+    let c = SysChannel {
+        mode: channel.mode.code(),
+        num_values: channel.values.len() as i32,
+        values: values.as_ptr(),
+        value_indices: indices.as_ptr(),
+    };
+    let o = options.to_sys();
+    let l = level as i32;
+    let r = raw::with_topology(LIB, soup, |t, out| {
+        // SAFETY: `t`, `o` and `c` point into values that live through the call; `c`'s arrays
+        // hold `num_values` values of three doubles and one index per face-vertex (checked
+        // above); the shim keeps no pointer after returning.
+        unsafe { krpa_osd_fvar_refine(t, &o, &c, l, i32::from(limit), out) }
+    })?;
+    let uv =
+        |k: usize| -> Vec<[f64; 2]> { r.points(k).into_iter().map(|p| [p[0], p[1]]).collect() };
+    let levels = (0..=level as usize)
+        .map(|k| FVarLevel {
+            values: uv(k),
+            indices: r.u(k),
+        })
+        .collect();
+    Ok(FVarRefinement {
+        levels,
+        limit: if limit {
+            uv(level as usize + 1)
+        } else {
+            Vec::new()
+        },
+        mismatch: r
+            .i(level as usize + 1)
+            .into_iter()
+            .map(|m| m != 0)
+            .collect(),
+    })
+}
+
+/// Refines `soup` uniformly `level` times (0 to 8) with one face-varying channel; returns
+/// levels `0..=level` of the channel, in OpenSubdiv's face order of each level.
+///
+/// # Errors
+/// [`FfiError::BadArgument`] for a level above 8, an index count that differs from the
+/// soup's face-vertex count or an index out of range; [`FfiError::Rejected`] for topology
+/// OpenSubdiv refuses.
+pub fn refine(
+    soup: &MeshSoup,
+    options: &OsdOptions,
+    channel: &FVarChannel,
+    level: u32,
+) -> Result<Vec<FVarLevel>, FfiError> {
+    Ok(run(soup, options, channel, level, false)?.levels)
+}
+
+/// As [`refine`], plus the limit values of the last level's channel values and the fvar
+/// topology mismatch flag of each last-level vertex.
+///
+/// # Errors
+/// As [`refine`]; OpenSubdiv's limit evaluation is only run on manifold soups (see
+/// `osd::limit`), others are [`FfiError::Rejected`].
+pub fn refine_with_limit(
+    soup: &MeshSoup,
+    options: &OsdOptions,
+    channel: &FVarChannel,
+    level: u32,
+) -> Result<FVarRefinement, FfiError> {
+    if let Some(defect) = soup.manifold_defect() {
+        return Err(FfiError::Rejected {
+            library: LIB,
+            message: format!("face-varying limits are only run on manifold input ({defect})"),
+        });
+    }
+    run(soup, options, channel, level, true)
+}
