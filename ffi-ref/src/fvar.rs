@@ -20,12 +20,8 @@
 //! assert_eq!(levels[1].indices.len(), 4 * 24);
 //! assert!(levels[1].values.iter().all(|uv| (0.0..=1.0).contains(&uv[0]) && (0.0..=1.0).contains(&uv[1])));
 //! ```
-#![allow(unsafe_code)]
-
 use crate::raw;
-use crate::sys::{KrpaResult, OsdOptions as SysOptions, Topology};
 use crate::{FfiError, Library, MeshSoup, OsdOptions};
-use std::ffi::c_int;
 
 const LIB: Library = Library::OpenSubdiv;
 
@@ -102,25 +98,6 @@ pub struct FVarRefinement {
     pub mismatch: Vec<bool>,
 }
 
-#[repr(C)]
-struct SysChannel {
-    mode: i32,
-    num_values: i32,
-    values: *const f64,
-    value_indices: *const i32,
-}
-
-unsafe extern "C" {
-    fn krpa_osd_fvar_refine(
-        t: *const Topology,
-        o: *const SysOptions,
-        c: *const SysChannel,
-        level: i32,
-        limit: i32,
-        out: *mut *mut KrpaResult,
-    ) -> c_int;
-}
-
 fn bad(message: String) -> FfiError {
     FfiError::BadArgument {
         library: LIB,
@@ -164,20 +141,16 @@ fn run(
         .flat_map(|v| [v[0], v[1], 0.0])
         .collect();
     let indices: Vec<i32> = channel.indices.iter().map(|&i| i as i32).collect();
-    let c = SysChannel {
-        mode: channel.mode.code(),
-        num_values: channel.values.len() as i32,
-        values: values.as_ptr(),
-        value_indices: indices.as_ptr(),
-    };
     let o = options.to_sys();
-    let l = level as i32;
-    let r = raw::with_topology(LIB, soup, |t, out| {
-        // SAFETY: `t`, `o` and `c` point into values that live through the call; `c`'s arrays
-        // hold `num_values` values of three doubles and one index per face-vertex (checked
-        // above); the shim keeps no pointer after returning.
-        unsafe { krpa_osd_fvar_refine(t, &o, &c, l, i32::from(limit), out) }
-    })?;
+    let r = raw::fvar_refine(
+        soup,
+        &o,
+        channel.mode.code(),
+        &values,
+        &indices,
+        level as i32,
+        limit,
+    )?;
     let uv =
         |k: usize| -> Vec<[f64; 2]> { r.points(k).into_iter().map(|p| [p[0], p[1]]).collect() };
     let levels = (0..=level as usize)

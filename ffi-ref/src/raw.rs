@@ -293,6 +293,38 @@ pub(crate) mod calls {
     }
 }
 
+/// `krpa_osd_fvar_refine` over the marshalled soup and a channel of `values` (three doubles
+/// each) and `indices` (one per face-vertex).
+pub(crate) fn fvar_refine(
+    soup: &MeshSoup,
+    o: &sys::OsdOptions,
+    mode: i32,
+    values: &[f64],
+    indices: &[i32],
+    level: i32,
+    limit: bool,
+) -> Result<RawResult, FfiError> {
+    let library = Library::OpenSubdiv;
+    if !values.len().is_multiple_of(3) || values.len() / 3 > i32::MAX as usize {
+        return Err(FfiError::BadArgument {
+            library,
+            message: "fvar values must be three doubles each, at most i32::MAX of them".into(),
+        });
+    }
+    let c = sys::FVarChannel {
+        mode,
+        num_values: (values.len() / 3) as i32,
+        values: values.as_ptr(),
+        value_indices: indices.as_ptr(),
+    };
+    with_topology(library, soup, |t, out| {
+        // SAFETY: `t`, `o` and `c` point into values that live through the call; `c`'s
+        // arrays hold `num_values` values of three doubles and, as the caller checked, one
+        // index per face-vertex of the soup; the shim keeps no pointer after returning.
+        unsafe { sys::krpa_osd_fvar_refine(t, o, &c, level, i32::from(limit), out) }
+    })
+}
+
 pub(crate) mod bench {
     //! Safe wrappers of the benchmark entry points (`shim/bench.cpp`), kept apart from the
     //! oracle calls above. Every pointer points into a live Rust value for the duration of

@@ -110,6 +110,28 @@ unsafe extern "C" {
     ) -> c_int;
 }
 
+// ---- Face-varying refinement (shim/osd_fvar.cpp, krpa_ffi_fvar.h); used by `fvar`. ----
+
+/// One face-varying channel (`krpa_fvar_channel`).
+#[repr(C)]
+pub(crate) struct FVarChannel {
+    pub mode: i32,
+    pub num_values: i32,
+    pub values: *const f64,
+    pub value_indices: *const i32,
+}
+
+unsafe extern "C" {
+    pub(crate) fn krpa_osd_fvar_refine(
+        t: *const Topology,
+        o: *const OsdOptions,
+        c: *const FVarChannel,
+        level: i32,
+        limit: i32,
+        out: *mut *mut KrpaResult,
+    ) -> c_int;
+}
+
 // ---- Benchmark entry points (shim/bench.cpp); used by `osd_bench` only. ----
 
 /// Opaque stencil table kept by the shim for repeated application.
