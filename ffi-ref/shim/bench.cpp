@@ -14,6 +14,7 @@
 #include <opensubdiv/far/stencilTableFactory.h>
 #include <opensubdiv/far/topologyDescriptor.h>
 
+#include <cstdio>
 #include <memory>
 #include <vector>
 
@@ -112,5 +113,41 @@ int krpa_osd_bench_stencils_apply(const krpa_osd_bench_stencils* h, const double
 }
 
 void krpa_osd_bench_stencils_free(krpa_osd_bench_stencils* h) { delete h; }
+
+int krpa_osd_bench_subdivide_obj(const krpa_topology* t, const krpa_osd_options* o,
+                                 int32_t level, const char* path, int64_t* bytes) {
+    if (path == nullptr) {
+        krpa::last_error() = "null path";
+        return KRPA_BAD_ARGUMENT;
+    }
+    return krpa::status_of([&] {
+        auto r = bench_refiner(t, o, level, false);
+        // Two buffers, as a program that only needs the last level would keep them.
+        std::vector<BenchPoint> prev(static_cast<size_t>(t->num_vertices)), next;
+        for (int32_t v = 0; v < t->num_vertices; ++v)
+            for (int k = 0; k < 3; ++k) prev[v].p[k] = t->positions[3 * v + k];
+        Far::PrimvarRefinerReal<double> pr(*r);
+        for (int l = 1; l < r->GetNumLevels(); ++l) {
+            next.resize(static_cast<size_t>(r->GetLevel(l).GetNumVertices()));
+            BenchPoint* dst = next.data();
+            pr.Interpolate(l, prev.data(), dst);
+            prev.swap(next);
+        }
+        std::FILE* f = std::fopen(path, "w");
+        if (f == nullptr) throw krpa::Rejected{std::string("cannot open ") + path};
+        std::setvbuf(f, nullptr, _IOFBF, 1 << 20);
+        long long n = 0;
+        for (const auto& p : prev) n += std::fprintf(f, "v %.17g %.17g %.17g\n", p.p[0], p.p[1], p.p[2]);
+        const Far::TopologyLevel& last = r->GetLevel(r->GetMaxLevel());
+        for (int face = 0; face < last.GetNumFaces(); ++face) {
+            Far::ConstIndexArray fv = last.GetFaceVertices(face);
+            n += std::fprintf(f, "f");
+            for (int k = 0; k < fv.size(); ++k) n += std::fprintf(f, " %d", fv[k] + 1);
+            n += std::fprintf(f, "\n");
+        }
+        if (std::fclose(f) != 0) throw krpa::Rejected{std::string("cannot write ") + path};
+        if (bytes) *bytes = n;
+    });
+}
 
 }  // extern "C"

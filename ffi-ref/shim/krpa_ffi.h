@@ -127,6 +127,11 @@ int32_t krpa_osd_bench_stencils_count(const krpa_osd_bench_stencils* h);
 int krpa_osd_bench_stencils_apply(const krpa_osd_bench_stencils* h, const double* src,
                                   int32_t num_src, double* dst, int32_t num_dst);
 void krpa_osd_bench_stencils_free(krpa_osd_bench_stencils* h);
+// The C++ peer of `krpa subdivide -o OUT.obj`: refinement to `level` (OpenSubdiv's default
+// reduced last level), PrimvarRefiner::Interpolate with two level buffers, and the last level
+// written to `path` as OBJ by a plain buffered fprintf("%.17g") writer. *bytes = file size.
+int krpa_osd_bench_subdivide_obj(const krpa_topology* t, const krpa_osd_options* o,
+                                 int32_t level, const char* path, int64_t* bytes);
 
 #ifdef __cplusplus
 }

@@ -86,6 +86,33 @@ impl Prepared {
     }
 }
 
+impl Prepared {
+    /// The C++ peer of `krpa subdivide IN -l LEVEL -o OUT.obj`: OpenSubdiv's refinement to
+    /// `level` with its default reduced last level, `PrimvarRefiner::Interpolate` through two
+    /// level buffers, and the last level written to `path` by a plain buffered
+    /// `fprintf("%.17g")` OBJ writer (1-based `f` lines). Returns the bytes written.
+    ///
+    /// # Errors
+    /// As [`refine`](Self::refine); [`FfiError::BadArgument`] for a path with a NUL byte,
+    /// [`FfiError::Rejected`] when the file cannot be written.
+    pub fn subdivide_to_obj(
+        &self,
+        options: &OsdOptions,
+        level: u32,
+        path: &std::path::Path,
+    ) -> Result<u64, FfiError> {
+        let l = level_i32(level)?;
+        let c = std::ffi::CString::new(path.as_os_str().as_encoded_bytes()).map_err(|_| {
+            FfiError::BadArgument {
+                library: LIB,
+                message: format!("path {} holds a NUL byte", path.display()),
+            }
+        })?;
+        let t = self.m.topology();
+        bench::subdivide_obj(LIB, &t, &options.to_sys(), l, &c)
+    }
+}
+
 /// An OpenSubdiv stencil table owned by the shim.
 pub struct OsdStencils {
     h: bench::Stencils,

@@ -362,6 +362,22 @@ pub(crate) mod bench {
         Ok((n.max(0) as usize, sum))
     }
 
+    pub(crate) fn subdivide_obj(
+        library: Library,
+        t: &sys::Topology,
+        o: &sys::OsdOptions,
+        level: i32,
+        path: &std::ffi::CStr,
+    ) -> Result<u64, FfiError> {
+        let mut bytes = 0i64;
+        // SAFETY: see the module note; `path` is a NUL-terminated string that outlives the
+        // call and `bytes` a live local.
+        let s =
+            unsafe { sys::krpa_osd_bench_subdivide_obj(t, o, level, path.as_ptr(), &mut bytes) };
+        status(library, s)?;
+        Ok(bytes.max(0) as u64)
+    }
+
     /// A shim-owned stencil table, freed on drop.
     pub(crate) struct Stencils(*mut sys::BenchStencils);
 

@@ -164,4 +164,11 @@ unsafe extern "C" {
         num_dst: i32,
     ) -> c_int;
     pub(crate) fn krpa_osd_bench_stencils_free(h: *mut BenchStencils);
+    pub(crate) fn krpa_osd_bench_subdivide_obj(
+        t: *const Topology,
+        o: *const OsdOptions,
+        level: i32,
+        path: *const std::ffi::c_char,
+        bytes: *mut i64,
+    ) -> c_int;
 }
