@@ -202,6 +202,11 @@ pub fn elevation_matrix<S: Real>(n: usize) -> Vec<Vec<S>> {
 /// `Q_i = sum_j C(n, j) C(r, i - j) / C(n + r, i) P_j`, the sum over
 /// `max(0, i - r) <= j <= min(n, i)` (*The NURBS Book* eq. 5.36). `r = 0` gives the identity.
 ///
+/// # Panics
+/// If `n + r` exceeds [`MAX_ELEVATED_DEGREE`] (a caller bug: the matrix would have more
+/// than a million entries and its binomials would overflow);
+/// [`elevate_bezier_points_by`] checks the degree and returns an error instead.
+///
 /// ```
 /// use krpa_basis::{elevation_matrix, elevation_matrix_by};
 /// // Elevating twice by one is elevating once by two.
@@ -216,16 +221,35 @@ pub fn elevation_matrix<S: Real>(n: usize) -> Vec<Vec<S>> {
 /// }
 /// ```
 pub fn elevation_matrix_by<S: Real>(n: usize, r: usize) -> Vec<Vec<S>> {
-    let mut e = vec![vec![S::zero(); n + 1]; n + r + 1];
+    let degree = match n.checked_add(r) {
+        Some(d) if d <= MAX_ELEVATED_DEGREE => d,
+        _ => panic!(
+            "elevation_matrix_by: degree {n} + {r} exceeds MAX_ELEVATED_DEGREE = {MAX_ELEVATED_DEGREE}"
+        ),
+    };
+    let mut e = vec![vec![S::zero(); n + 1]; degree + 1];
     for (i, row) in e.iter_mut().enumerate() {
-        let denom: S = binomial(n + r, i);
+        // The weights are hypergeometric probabilities (at most 1); the binomials are
+        // formed in f64, where they stay finite up to MAX_ELEVATED_DEGREE, so the weights
+        // are right in f32 too.
+        let denom: f64 = binomial(degree, i);
         let lo = i.saturating_sub(r);
         for (j, eij) in row.iter_mut().enumerate().take(n.min(i) + 1).skip(lo) {
-            *eij = binomial::<S>(n, j) * binomial::<S>(r, i - j) / denom;
+            *eij = S::from_f64(binomial::<f64>(n, j) * binomial::<f64>(r, i - j) / denom);
         }
     }
     e
 }
+
+/// The highest degree that [`elevation_matrix_by`] and [`elevate_bezier_points_by`] build:
+/// their weights `C(n, j) C(r, i - j) / C(n + r, i)` are formed from binomial coefficients
+/// in `f64`, which overflow beyond degree 1029.
+///
+/// ```
+/// use krpa_basis::{MAX_ELEVATED_DEGREE, binomial};
+/// assert!(binomial::<f64>(MAX_ELEVATED_DEGREE, MAX_ELEVATED_DEGREE / 2).is_finite());
+/// ```
+pub const MAX_ELEVATED_DEGREE: usize = 1000;
 
 /// Raises the degree of a Bezier control polygon by one: `n + 1` points in, `n + 2` out,
 /// describing the same polynomial (see [`elevation_matrix`] for the formula). The end points
@@ -268,10 +292,12 @@ pub fn elevate_bezier_points<P: Linear>(points: &[P]) -> Result<Vec<P>, BasisErr
 /// [`elevation_matrix_by`] for the formula); `r = 0` returns a copy.
 ///
 /// # Errors
-/// [`BasisError::NoPoints`] for an empty slice.
+/// [`BasisError::NoPoints`] for an empty slice; [`BasisError::TooLarge`] when the degree
+/// `n + r` overflows or exceeds [`MAX_ELEVATED_DEGREE`].
 ///
 /// ```
 /// use krpa_basis::{elevate_bezier_points, elevate_bezier_points_by};
+/// assert!(elevate_bezier_points_by(&[0.0_f64, 1.0], usize::MAX).is_err());
 /// let p = [1.0_f64, 3.0, 2.0];
 /// let twice = elevate_bezier_points(&elevate_bezier_points(&p).unwrap()).unwrap();
 /// let once = elevate_bezier_points_by(&p, 2).unwrap();
@@ -286,6 +312,15 @@ pub fn elevate_bezier_points_by<P: Linear>(points: &[P], r: usize) -> Result<Vec
         });
     }
     let n = points.len() - 1;
+    match n.checked_add(r) {
+        Some(d) if d <= MAX_ELEVATED_DEGREE => {}
+        d => {
+            return Err(BasisError::TooLarge {
+                what: "elevated Bezier degree",
+                count: d.unwrap_or(usize::MAX),
+            });
+        }
+    }
     let e = elevation_matrix_by::<P::Scalar>(n, r);
     Ok(apply_matrix(&e, points))
 }

@@ -54,7 +54,7 @@ pub enum BasisError {
         hi: usize,
     },
     /// A knot span `[u_span, u_{span+1})` has zero length, so no polynomial piece lives on it.
-    #[error("span {span} is empty: u_{span} = u_{} = {value}", span + 1)]
+    #[error("span {span} is empty: u_{span} = u_{} = {value}", span.saturating_add(1))]
     EmptySpan {
         /// The span given.
         span: usize,
@@ -98,6 +98,15 @@ pub enum BasisError {
         expected_rows: usize,
         /// Columns needed.
         expected_cols: usize,
+    },
+    /// A requested size (a degree, a count of rows or points) overflows `usize`, cannot be
+    /// allocated, or exceeds a documented limit such as [`crate::MAX_ELEVATED_DEGREE`].
+    #[error("{what} is too large: {count}")]
+    TooLarge {
+        /// What was asked for.
+        what: &'static str,
+        /// The size asked for (saturated at `usize::MAX` when it overflowed).
+        count: usize,
     },
     /// The knot vector rejected the control points (their count does not fit).
     #[error(transparent)]

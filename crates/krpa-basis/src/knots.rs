@@ -1,5 +1,6 @@
 //! Knot vectors and the B-spline basis (*The NURBS Book*, chapter 2).
 
+use crate::BasisError;
 use krpa_core::Real;
 
 /// Degrees below this use stack scratch space in `basis_funs`; higher degrees allocate.
@@ -30,7 +31,7 @@ pub enum KnotError {
         previous: f64,
     },
     /// Fewer than `2 (p + 1)` knots: no room for `p + 1` control points.
-    #[error("{knots} knots are too few for degree {degree}: at least {} are needed", 2 * (degree + 1))]
+    #[error("{knots} knots are too few for degree {degree}: at least {} are needed", degree.saturating_add(1).saturating_mul(2))]
     TooFewKnots {
         /// Number of knots given.
         knots: usize,
@@ -38,7 +39,7 @@ pub enum KnotError {
         degree: usize,
     },
     /// The knot count does not equal `n + p + 2` for `n + 1` control points.
-    #[error("{knots} knots do not fit {points} control points of degree {degree}: expected {}", points + degree + 1)]
+    #[error("{knots} knots do not fit {points} control points of degree {degree}: expected {}", points.saturating_add(*degree).saturating_add(1))]
     CountMismatch {
         /// Number of knots.
         knots: usize,
@@ -80,6 +81,38 @@ pub enum KnotError {
         /// The minimum for this degree and constructor.
         needed: usize,
     },
+    /// A requested size overflows `usize` or cannot be allocated (for example
+    /// `clamped_uniform(usize::MAX, 3)`, whose knot count `n + p + 1` wraps).
+    #[error("{what} is too large: {count} {unit} cannot be counted or allocated")]
+    TooLarge {
+        /// What was being built.
+        what: &'static str,
+        /// The size asked for (saturated at `usize::MAX` when it overflowed).
+        count: usize,
+        /// The unit of `count`.
+        unit: &'static str,
+    },
+    /// A knot spacing `u_{i+1} - u_i` is positive but subnormal (below the smallest normal
+    /// number of the scalar type): the basis recurrence divides by it, which overflows to
+    /// infinity and evaluates to NaN.
+    #[error("knots {index} and {} are {gap} apart, a subnormal spacing", index + 1)]
+    SubnormalSpacing {
+        /// Index of the first knot of the pair.
+        index: usize,
+        /// The spacing, widened to f64.
+        gap: f64,
+    },
+}
+
+/// Reserves room for exactly `count` values, or reports [`KnotError::TooLarge`].
+fn try_with_capacity<S>(what: &'static str, count: usize) -> Result<Vec<S>, KnotError> {
+    let mut v = Vec::new();
+    v.try_reserve_exact(count).map_err(|_| KnotError::TooLarge {
+        what,
+        count,
+        unit: "knots",
+    })?;
+    Ok(v)
 }
 
 /// A validated, non-decreasing knot vector `U = {u_0, ..., u_m}` for B-splines of degree `p`.
@@ -113,7 +146,9 @@ impl<S: Real> KnotVector<S> {
     ///
     /// # Errors
     /// The first failed check, in this order: [`KnotError::DegreeZero`],
-    /// [`KnotError::NotFinite`], [`KnotError::Decreasing`], [`KnotError::TooFewKnots`],
+    /// [`KnotError::NotFinite`], [`KnotError::Decreasing`] or
+    /// [`KnotError::SubnormalSpacing`] (a positive spacing below the smallest normal
+    /// number, on which the basis recurrence would overflow), [`KnotError::TooFewKnots`],
     /// [`KnotError::MultiplicityTooHigh`], [`KnotError::EmptyDomain`].
     ///
     /// ```
@@ -142,8 +177,17 @@ impl<S: Real> KnotVector<S> {
                     previous: knots[i - 1].as_f64(),
                 });
             }
+            let gap = knots[i] - knots[i - 1];
+            if gap > S::zero() && gap < S::min_positive_value() {
+                return Err(KnotError::SubnormalSpacing {
+                    index: i - 1,
+                    gap: gap.as_f64(),
+                });
+            }
         }
-        if knots.len() < 2 * (degree + 1) {
+        // `2 (p + 1)` without wrapping: a degree that large cannot fit any knot vector.
+        let needed = degree.checked_add(1).and_then(|d| d.checked_mul(2));
+        if needed.is_none_or(|needed| knots.len() < needed) {
             return Err(KnotError::TooFewKnots {
                 knots: knots.len(),
                 degree,
@@ -184,17 +228,21 @@ impl<S: Real> KnotVector<S> {
     ///
     /// # Errors
     /// [`KnotError::DegreeZero`] for `degree == 0`; [`KnotError::TooFewPoints`] when
-    /// `n_points < degree + 1`.
+    /// `n_points < degree + 1`; [`KnotError::TooLarge`] when the knot count
+    /// `n_points + degree + 1` overflows or cannot be allocated;
+    /// [`KnotError::MultiplicityTooHigh`] when the scalar type cannot tell the interior knots
+    /// apart (more than about `2^24` segments in `f32`).
     ///
     /// ```
-    /// use krpa_basis::KnotVector;
+    /// use krpa_basis::{KnotError, KnotVector};
     /// let kv = KnotVector::<f64>::clamped_uniform(5, 2).unwrap();
     /// assert_eq!(kv.knots(), &[0.0, 0.0, 0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0, 1.0, 1.0]);
+    /// assert!(matches!(KnotVector::<f64>::clamped_uniform(usize::MAX, 3), Err(KnotError::TooLarge { .. })));
     /// ```
     pub fn clamped_uniform(n_points: usize, degree: usize) -> Result<Self, KnotError> {
-        check_uniform_args(n_points, degree)?;
+        let count = check_uniform_args(n_points, degree)?;
         let segments = n_points - degree;
-        let mut knots = Vec::with_capacity(n_points + degree + 1);
+        let mut knots = try_with_capacity("clamped uniform knot vector", count)?;
         knots.extend(std::iter::repeat_n(S::zero(), degree + 1));
         for i in 1..segments {
             knots.push(S::from_usize(i) / S::from_usize(segments));
@@ -208,18 +256,23 @@ impl<S: Real> KnotVector<S> {
     ///
     /// # Errors
     /// [`KnotError::DegreeZero`] for `degree == 0`; [`KnotError::TooFewPoints`] when
-    /// `n_points < degree + 1`.
+    /// `n_points < degree + 1`; [`KnotError::TooLarge`] when the knot count
+    /// `n_points + degree + 1` overflows or cannot be allocated;
+    /// [`KnotError::MultiplicityTooHigh`] when the scalar type cannot tell the knots apart
+    /// (beyond `2^24` in `f32`).
     ///
     /// ```
     /// use krpa_basis::KnotVector;
     /// let kv = KnotVector::<f64>::uniform(4, 3).unwrap();
     /// assert_eq!(kv.knots().len(), 8);
     /// assert_eq!(kv.domain(), (3.0, 4.0));
+    /// assert!(KnotVector::<f64>::uniform(usize::MAX - 2, 3).is_err());
     /// ```
     pub fn uniform(n_points: usize, degree: usize) -> Result<Self, KnotError> {
-        check_uniform_args(n_points, degree)?;
-        let count = n_points + degree + 1;
-        Self::new((0..count).map(S::from_usize).collect(), degree)
+        let count = check_uniform_args(n_points, degree)?;
+        let mut knots = try_with_capacity("uniform knot vector", count)?;
+        knots.extend((0..count).map(S::from_usize));
+        Self::new(knots, degree)
     }
 
     /// The knot vector of a closed (periodic) B-spline with `n_unique` distinct control
@@ -230,7 +283,9 @@ impl<S: Real> KnotVector<S> {
     ///
     /// # Errors
     /// [`KnotError::DegreeZero`] for `degree == 0`; [`KnotError::TooFewPoints`] when
-    /// `n_unique < max(2, degree)` (fewer would wrap the control polygon more than once).
+    /// `n_unique < max(2, degree)` (fewer would wrap the control polygon more than once);
+    /// [`KnotError::TooLarge`] as [`uniform`](Self::uniform) for `n_unique + degree`
+    /// points.
     ///
     /// ```
     /// use krpa_basis::KnotVector;
@@ -249,7 +304,14 @@ impl<S: Real> KnotVector<S> {
                 needed,
             });
         }
-        Self::uniform(n_unique + degree, degree)
+        let wrapped = n_unique
+            .checked_add(degree)
+            .ok_or(KnotError::TooLarge {
+                what: "periodic knot vector",
+                count: usize::MAX,
+                unit: "control points",
+            })?;
+        Self::uniform(wrapped, degree)
     }
 
     /// Checks that this vector carries exactly `n_points` control points (`m = n + p + 1`).
@@ -261,7 +323,10 @@ impl<S: Real> KnotVector<S> {
     /// assert!(kv.check_points(4).is_err());
     /// ```
     pub fn check_points(&self, n_points: usize) -> Result<(), KnotError> {
-        if self.knots.len() != n_points + self.degree + 1 {
+        let expected = n_points
+            .checked_add(self.degree)
+            .and_then(|c| c.checked_add(1));
+        if expected != Some(self.knots.len()) {
             return Err(KnotError::CountMismatch {
                 knots: self.knots.len(),
                 points: n_points,
@@ -313,17 +378,20 @@ impl<S: Real> KnotVector<S> {
         let m = self.knots.len() - 1;
         (self.knots[self.degree], self.knots[m - self.degree])
     }
-    /// `u` clamped into the domain (NaN maps to the start).
+    /// `u` clamped into the domain. NaN stays NaN, so that evaluation at a NaN parameter
+    /// gives a NaN point instead of a plausible one (the crate-wide convention; the span
+    /// search maps NaN to the first span, see [`find_span`](Self::find_span)).
     ///
     /// ```
     /// use krpa_basis::KnotVector;
     /// let kv = KnotVector::<f64>::clamped_uniform(4, 3).unwrap();
-    /// assert_eq!((kv.clamp(-1.0), kv.clamp(0.5), kv.clamp(2.0), kv.clamp(f64::NAN)), (0.0, 0.5, 1.0, 0.0));
+    /// assert_eq!((kv.clamp(-1.0), kv.clamp(0.5), kv.clamp(2.0)), (0.0, 0.5, 1.0));
+    /// assert!(kv.clamp(f64::NAN).is_nan());
     /// ```
     #[inline]
     pub fn clamp(&self, u: S) -> S {
         let (lo, hi) = self.domain();
-        if u.is_nan() || u < lo {
+        if u < lo {
             lo
         } else if u > hi {
             hi
@@ -348,7 +416,8 @@ impl<S: Real> KnotVector<S> {
 
     /// The span index `k` with `u_k <= u < u_{k+1}` and `p <= k <= n` (*The NURBS Book*
     /// A2.1, by binary search). `u` is clamped into the domain first; at the upper end the
-    /// last non-empty span is returned.
+    /// last non-empty span is returned. A NaN `u` gives the first span `p` (an index is
+    /// needed; the basis functions at NaN are NaN).
     ///
     /// ```
     /// use krpa_basis::KnotVector;
@@ -411,7 +480,8 @@ impl<S: Real> KnotVector<S> {
     /// by zero). `span` must come from [`find_span`](Self::find_span) for the same `u`.
     ///
     /// # Panics
-    /// If `out` is shorter than `p + 1` or `span` is out of `p..=n` (caller bugs, not data).
+    /// If `out` is shorter than `p + 1` or `span` is out of `p..=n` (caller bugs, not data;
+    /// [`try_basis_funs`](Self::try_basis_funs) reports them as errors instead).
     ///
     /// ```
     /// use krpa_basis::KnotVector;
@@ -422,6 +492,50 @@ impl<S: Real> KnotVector<S> {
     /// assert_eq!(n, [0.75, 0.25]);
     /// ```
     pub fn basis_funs(&self, span: usize, u: S, out: &mut [S]) {
+        if let Err(e) = self.check_span_and_buffer(span, out.len()) {
+            panic!("KnotVector::basis_funs: {e}");
+        }
+        self.basis_funs_unchecked(span, u, out);
+    }
+
+    /// [`basis_funs`](Self::basis_funs) with its caller bugs as typed errors.
+    ///
+    /// # Errors
+    /// [`BasisError::SpanOutOfRange`] when `span` is outside `p..=n`;
+    /// [`BasisError::BufferTooShort`] when `out` holds fewer than `p + 1` values.
+    ///
+    /// ```
+    /// use krpa_basis::{BasisError, KnotVector};
+    /// let kv = KnotVector::<f64>::uniform(4, 1).unwrap();
+    /// let mut n = [0.0; 2];
+    /// kv.try_basis_funs(1, 1.25, &mut n).unwrap();
+    /// assert_eq!(n, [0.75, 0.25]);
+    /// assert_eq!(kv.try_basis_funs(9, 1.25, &mut n), Err(BasisError::SpanOutOfRange { span: 9, lo: 1, hi: 3 }));
+    /// assert_eq!(kv.try_basis_funs(1, 1.25, &mut n[..1]), Err(BasisError::BufferTooShort { needed: 2, got: 1 }));
+    /// ```
+    pub fn try_basis_funs(&self, span: usize, u: S, out: &mut [S]) -> Result<(), BasisError> {
+        self.check_span_and_buffer(span, out.len())?;
+        self.basis_funs_unchecked(span, u, out);
+        Ok(())
+    }
+
+    /// The argument checks of the basis function evaluators: `p <= span <= n` and room for
+    /// `p + 1` values.
+    fn check_span_and_buffer(&self, span: usize, len: usize) -> Result<(), BasisError> {
+        let (lo, hi) = (self.degree, self.num_points() - 1);
+        if span < lo || span > hi {
+            return Err(BasisError::SpanOutOfRange { span, lo, hi });
+        }
+        if len <= self.degree {
+            return Err(BasisError::BufferTooShort {
+                needed: self.degree + 1,
+                got: len,
+            });
+        }
+        Ok(())
+    }
+
+    fn basis_funs_unchecked(&self, span: usize, u: S, out: &mut [S]) {
         let p = self.degree;
         if p < STACK_DEGREE {
             let mut left = [S::zero(); STACK_DEGREE];
@@ -444,6 +558,10 @@ impl<S: Real> KnotVector<S> {
     /// A2.3). Returns `ders` with `ders[k][j] = N^{(k)}_{span-p+j,p}(u)`; orders above `p`
     /// are zero.
     ///
+    /// # Panics
+    /// If `span` is out of `p..=n` (a caller bug, not data;
+    /// [`try_ders_basis_funs`](Self::try_ders_basis_funs) reports it as an error instead).
+    ///
     /// ```
     /// use krpa_basis::KnotVector;
     /// let kv = KnotVector::<f64>::new(vec![0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 4.0, 4.0, 5.0, 5.0, 5.0], 2).unwrap();
@@ -454,6 +572,42 @@ impl<S: Real> KnotVector<S> {
     /// assert!((d[2][0] - 1.0).abs() < 1e-14 && (d[2][1] + 2.0).abs() < 1e-14);
     /// ```
     pub fn ders_basis_funs(&self, span: usize, u: S, d: usize) -> Vec<Vec<S>> {
+        match self.try_ders_basis_funs(span, u, d) {
+            Ok(ders) => ders,
+            Err(e) => panic!("KnotVector::ders_basis_funs: {e}"),
+        }
+    }
+
+    /// [`ders_basis_funs`](Self::ders_basis_funs) with a bad span as a typed error. Orders
+    /// above `p` are zero rows, and `d` is capped at `p` for the rows that are computed, so
+    /// a huge `d` cannot allocate more than `p + 1` rows plus the zero rows asked for.
+    ///
+    /// # Errors
+    /// [`BasisError::SpanOutOfRange`] when `span` is outside `p..=n`;
+    /// [`BasisError::TooLarge`] when the `d + 1` rows asked for overflow or cannot be
+    /// allocated.
+    ///
+    /// ```
+    /// use krpa_basis::{BasisError, KnotVector};
+    /// let kv = KnotVector::<f64>::clamped_uniform(4, 2).unwrap();
+    /// assert_eq!(kv.try_ders_basis_funs(2, 0.5, 1).unwrap()[0].len(), 3);
+    /// assert!(matches!(kv.try_ders_basis_funs(0, 0.5, 1), Err(BasisError::SpanOutOfRange { .. })));
+    /// ```
+    pub fn try_ders_basis_funs(
+        &self,
+        span: usize,
+        u: S,
+        d: usize,
+    ) -> Result<Vec<Vec<S>>, BasisError> {
+        self.check_span_and_buffer(span, self.degree + 1)?;
+        let too_large = |count| BasisError::TooLarge {
+            what: "derivative rows of the basis functions",
+            count,
+        };
+        let rows = d.checked_add(1).ok_or(too_large(usize::MAX))?;
+        let mut ders: Vec<Vec<S>> = Vec::new();
+        ders.try_reserve_exact(rows)
+            .map_err(|_| too_large(rows))?;
         let p = self.degree;
         let u = self.clamp(u);
         let k = &self.knots;
@@ -474,7 +628,7 @@ impl<S: Real> KnotVector<S> {
             }
             ndu[j][j] = saved;
         }
-        let mut ders = vec![vec![S::zero(); p + 1]; d + 1];
+        ders.resize(rows, vec![S::zero(); p + 1]);
         for j in 0..=p {
             ders[0][j] = ndu[j][p];
         }
@@ -515,7 +669,7 @@ impl<S: Real> KnotVector<S> {
             }
             fac *= S::from_usize(p - kk);
         }
-        ders
+        Ok(ders)
     }
 
     /// The single basis function `N_{i,p}(u)` (the quantity of *The NURBS Book* A2.4), for
@@ -552,18 +706,25 @@ impl<S: Real> KnotVector<S> {
 }
 
 /// The argument checks of the uniform constructors: a positive degree and at least
-/// `degree + 1` control points.
-fn check_uniform_args(n_points: usize, degree: usize) -> Result<(), KnotError> {
+/// `degree + 1` control points. Returns the knot count `n_points + degree + 1`, checked.
+fn check_uniform_args(n_points: usize, degree: usize) -> Result<usize, KnotError> {
     if degree == 0 {
         return Err(KnotError::DegreeZero);
     }
-    if n_points < degree + 1 {
+    let needed = degree.saturating_add(1);
+    if n_points < needed {
         return Err(KnotError::TooFewPoints {
             points: n_points,
-            needed: degree + 1,
+            needed,
         });
     }
-    Ok(())
+    n_points
+        .checked_add(needed)
+        .ok_or(KnotError::TooLarge {
+            what: "uniform knot vector",
+            count: usize::MAX,
+            unit: "knots",
+        })
 }
 
 /// The `p + 1` non-zero basis functions of degree `p` at `u`, in the span `span` of the

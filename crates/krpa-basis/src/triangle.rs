@@ -27,16 +27,31 @@ use crate::BasisError;
 use crate::bernstein::binomial;
 use krpa_core::prelude::*;
 
-/// The number of Bernstein polynomials of degree `n` over a triangle, `(n + 1)(n + 2) / 2`.
+/// The number of Bernstein polynomials of degree `n` over a triangle, `(n + 1)(n + 2) / 2`,
+/// saturated at `usize::MAX` where it overflows (no buffer can have that many entries, so
+/// a length check against it fails as it should).
 ///
 /// ```
 /// use krpa_basis::triangle_count;
 /// assert_eq!(triangle_count(0), 1);
 /// assert_eq!(triangle_count(3), 10);
+/// assert_eq!(triangle_count(usize::MAX), usize::MAX);
 /// ```
 #[inline]
 pub fn triangle_count(n: usize) -> usize {
-    (n + 1) * (n + 2) / 2
+    let (a, b) = (n as u128 + 1, n as u128 + 2);
+    a.checked_mul(b)
+        .and_then(|c| usize::try_from(c / 2).ok())
+        .unwrap_or(usize::MAX)
+}
+
+/// `r (r + 1) / 2 + k` in `u128`, saturated to `usize` (the start of row `r` plus `k`).
+#[inline]
+fn row_offset(r: usize, k: usize) -> usize {
+    let r = r as u128;
+    r.checked_mul(r + 1)
+        .and_then(|c| usize::try_from(c / 2 + k as u128).ok())
+        .unwrap_or(usize::MAX)
 }
 
 /// The linear index of the multi-index `(i, j, k)` in the [ordering](self#index-ordering)
@@ -56,8 +71,7 @@ pub fn triangle_index(n: usize, i: usize, j: usize, k: usize) -> Result<usize, B
     if i.checked_add(j).and_then(|s| s.checked_add(k)) != Some(n) {
         return Err(BasisError::BadMultiIndex { i, j, k, degree: n });
     }
-    let r = j + k;
-    Ok(r * (r + 1) / 2 + k)
+    Ok(row_offset(j + k, k))
 }
 
 /// The multi-index `(i, j, k)` stored at linear `index` for degree `n` (inverse of
@@ -84,12 +98,11 @@ pub fn triangle_ijk(n: usize, index: usize) -> Result<(usize, usize, usize), Bas
             count,
         });
     }
-    // Largest row r with r (r + 1) / 2 <= index; r <= n, so a linear scan is exact and cheap.
-    let mut r = 0;
-    while (r + 1) * (r + 2) / 2 <= index {
-        r += 1;
-    }
-    let k = index - r * (r + 1) / 2;
+    // Largest row r with r (r + 1) / 2 <= index: r = floor((sqrt(8 index + 1) - 1) / 2),
+    // by the exact integer square root (no loop, no overflow in u128).
+    let r128 = ((8 * index as u128 + 1).isqrt() - 1) / 2;
+    let r = usize::try_from(r128).unwrap_or(usize::MAX);
+    let k = index - row_offset(r, 0);
     Ok((n - r, r - k, k))
 }
 
@@ -104,9 +117,10 @@ pub fn triangle_ijk(n: usize, index: usize) -> Result<(usize, usize, usize), Bas
 /// assert_eq!(triangle_bernstein(0, 0, 3, 0.2, 0.3, 0.5_f64), 0.125);
 /// ```
 pub fn triangle_bernstein<S: Real>(i: usize, j: usize, k: usize, u: S, v: S, w: S) -> S {
-    let n = i + j + k;
+    let n = i.saturating_add(j).saturating_add(k);
     let c = binomial::<S>(n, i) * binomial::<S>(n - i, j);
-    c * u.powi(i as i32) * v.powi(j as i32) * w.powi(k as i32)
+    let pow = |x: S, e: usize| x.powi(i32::try_from(e).unwrap_or(i32::MAX));
+    c * pow(u, i) * pow(v, j) * pow(w, k)
 }
 
 /// All `(n + 1)(n + 2) / 2` triangle Bernstein polynomials of degree `n` at `(u, v, w)` into

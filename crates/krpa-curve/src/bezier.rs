@@ -34,11 +34,17 @@ pub struct BezierCurve<P: Linear> {
     points: Vec<P>,
 }
 
-/// `t` clamped into `[0, 1]`; NaN maps to 0. Branch-free (`max` then `min`).
+/// `t` clamped into `[0, 1]`; NaN stays NaN (evaluation at NaN gives NaN, the crate's
+/// convention).
 #[inline(always)]
 pub(crate) fn clamp01<S: Real>(t: S) -> S {
-    // `NaN.max(0) = 0`, so NaN lands on 0 as documented.
-    t.max(S::zero()).min(S::one())
+    if t < S::zero() {
+        S::zero()
+    } else if t > S::one() {
+        S::one()
+    } else {
+        t
+    }
 }
 
 /// The closed-form cubic `s^3 P0 + 3 s^2 t P1 + 3 s t^2 P2 + t^3 P3` with `s = 1 - t`;
@@ -151,12 +157,18 @@ impl<P: Linear> BezierCurve<P> {
     /// A Bezier curve of degree `points.len() - 1`.
     ///
     /// # Errors
-    /// [`CurveError::TooFewPoints`] for fewer than two control points.
+    /// [`CurveError::TooFewPoints`] for fewer than two control points;
+    /// [`CurveError::NotFinite`] naming the first control point with a NaN or infinite
+    /// coordinate (as every other curve constructor).
     ///
     /// ```
     /// use krpa_curve::{BezierCurve, CurveError};
     /// assert!(BezierCurve::new(vec![1.0_f64, 2.0]).is_ok());
     /// assert!(matches!(BezierCurve::new(vec![1.0_f64]), Err(CurveError::TooFewPoints { .. })));
+    /// assert_eq!(
+    ///     BezierCurve::new(vec![1.0_f64, f64::NAN]).unwrap_err(),
+    ///     CurveError::NotFinite { what: "control point", index: 1 }
+    /// );
     /// ```
     pub fn new(points: Vec<P>) -> Result<Self, CurveError> {
         if points.len() < 2 {
@@ -164,6 +176,15 @@ impl<P: Linear> BezierCurve<P> {
                 what: "Bezier curve",
                 needed: 2,
                 got: points.len(),
+            });
+        }
+        if let Some(index) = points
+            .iter()
+            .position(|q| !crate::bspline::point_is_finite(q))
+        {
+            return Err(CurveError::NotFinite {
+                what: "control point",
+                index,
             });
         }
         Ok(Self { points })
@@ -498,22 +519,35 @@ impl<P: Linear> BezierCurve<P> {
     /// [`krpa_basis::elevate_bezier_points_by`]). The end points are kept exactly; `r = 0`
     /// returns a copy.
     ///
+    /// # Errors
+    /// [`CurveError::InvalidDegree`] when `r > 1` and the new degree `n + r` overflows or
+    /// exceeds [`krpa_basis::MAX_ELEVATED_DEGREE`] (the limit of the binomial weights).
+    ///
     /// ```
     /// use krpa_curve::{BezierCurve, ParametricCurve};
     /// let c = BezierCurve::new(vec![0.0_f64, 3.0, 0.0]).unwrap();
-    /// let e = c.elevated(1);
+    /// let e = c.elevated(1).unwrap();
     /// assert_eq!(e.control_points(), &[0.0, 2.0, 2.0, 0.0]);
     /// assert!((e.point(0.3) - c.point(0.3)).abs() < 1e-15);
+    /// assert!(c.elevated(usize::MAX - 1).is_err());
     /// ```
-    pub fn elevated(&self, r: usize) -> BezierCurve<P> {
+    pub fn elevated(&self, r: usize) -> Result<BezierCurve<P>, CurveError> {
         if r == 0 {
-            return self.clone();
+            return Ok(self.clone());
         }
-        // The slice is never empty, so the basis function cannot fail; fall back to
-        // repeated single steps rather than unwrapping.
-        let points = krpa_basis::elevate_bezier_points_by(&self.points, r)
-            .unwrap_or_else(|_| self.points.clone());
-        Self { points }
+        let elevated = if r == 1 {
+            // One step is a chain of lerps, with no binomials and so no degree limit.
+            krpa_basis::elevate_bezier_points(&self.points)
+        } else {
+            krpa_basis::elevate_bezier_points_by(&self.points, r)
+        };
+        let points = elevated.map_err(|_| {
+            CurveError::InvalidDegree {
+                degree: self.degree().saturating_add(r),
+                points: self.points.len(),
+            }
+        })?;
+        Ok(Self { points })
     }
 
     /// The power-basis (monomial) coefficients `a_0, ..., a_n` with `C(t) = sum_j a_j t^j`,
@@ -605,7 +639,7 @@ impl<P: Linear> BezierCurve<P> {
     /// ```
     /// use krpa_curve::BezierCurve;
     /// let c = BezierCurve::new(vec![[0.0_f64, 0.0], [1.0, 2.0], [3.0, 1.0]]).unwrap();
-    /// let (r, bound) = c.elevated(1).reduced().unwrap();
+    /// let (r, bound) = c.elevated(1).unwrap().reduced().unwrap();
     /// assert!(bound < 1e-14);
     /// for (a, b) in r.control_points().iter().zip(c.control_points()) {
     ///     assert!((a[0] - b[0]).abs() < 1e-14 && (a[1] - b[1]).abs() < 1e-14);
@@ -642,7 +676,7 @@ impl<P: Linear> BezierCurve<P> {
             what: "degree-reduction normal equations",
         })?;
         let reduced = Self { points: q };
-        let re = reduced.elevated(1);
+        let re = reduced.elevated(1)?;
         let bound = re
             .points
             .iter()

@@ -211,8 +211,8 @@ fn interior_span<S: Real>(k: &[S], p: usize, n: usize, u: S) -> usize {
     lo
 }
 
-/// `u` clamped into the domain `[u_p, u_{n+1}]` (NaN to the start, as
-/// [`KnotVector::clamp`]) and its span. The common case, `u` strictly inside,
+/// `u` clamped into the domain `[u_p, u_{n+1}]` (NaN stays NaN with the first span, as
+/// [`KnotVector::clamp`] and [`KnotVector::find_span`]) and its span. The common case, `u` strictly inside,
 /// is one predictable branch, so the clamp is off the evaluation's dependency chain. The
 /// span is the one [`KnotVector::find_span`] returns (A2.1, the last non-empty span at the
 /// upper end).
@@ -224,8 +224,11 @@ fn clamp_and_span<S: Real>(k: &[S], p: usize, u: S) -> (S, usize) {
         (u, interior_span(k, p, n, u))
     } else if u >= b {
         (b, last_span(k, p))
-    } else {
+    } else if u < a {
         (a, interior_span(k, p, n, a))
+    } else {
+        // NaN: the first span, and NaN flows on into the point.
+        (u, p)
     }
 }
 
@@ -1370,11 +1373,14 @@ impl<P: Linear> BSplineCurve<P> {
     /// clamped (an unclamped curve is first restricted to its domain).
     ///
     /// # Errors
-    /// None in practice; the `Result` carries any [`CurveError`] from the internal steps.
+    /// [`CurveError::InvalidDegree`] when the new degree `p + t` overflows or exceeds
+    /// [`krpa_basis::MAX_ELEVATED_DEGREE`] (the limit of the binomial weights of eq. 5.36);
+    /// otherwise any [`CurveError`] from the internal steps.
     ///
     /// ```
-    /// use krpa_curve::BSplineCurve;
+    /// use krpa_curve::{BSplineCurve, CurveError};
     /// let c = BSplineCurve::clamped_uniform(vec![0.0_f64, 1.0, 3.0, 2.0, 5.0], 2).unwrap();
+    /// assert!(matches!(c.elevate_degree(usize::MAX), Err(CurveError::InvalidDegree { .. })));
     /// let e = c.elevate_degree(1).unwrap();
     /// assert_eq!(e.degree(), 3);
     /// assert_eq!(e.control_points().len(), 8); // n + 1 + t (#segments) = 5 + 3
@@ -1384,9 +1390,17 @@ impl<P: Linear> BSplineCurve<P> {
         if t == 0 {
             return Ok(self.clone());
         }
+        let p = self.degree();
+        let ph = match p.checked_add(t) {
+            Some(ph) if ph <= krpa_basis::MAX_ELEVATED_DEGREE => ph,
+            _ => {
+                return Err(CurveError::InvalidDegree {
+                    degree: p.saturating_add(t),
+                    points: self.points.len(),
+                });
+            }
+        };
         let c = self.to_clamped()?;
-        let p = c.degree();
-        let ph = p + t;
         let (lo, hi) = c.domain_bounds();
         let interior: Vec<(P::Scalar, usize)> = c
             .knots
@@ -1396,11 +1410,15 @@ impl<P: Linear> BSplineCurve<P> {
             .collect();
         let segs = c.bezier_points()?;
         // Elevation coefficients, eq. 5.36.
+        // The binomials in f64, where they are finite up to MAX_ELEVATED_DEGREE; the
+        // weights themselves are at most 1, so they are right in f32 too.
         let mut coef = vec![vec![P::Scalar::zero(); p + 1]; ph + 1];
         for i in 0..=ph {
-            let den = binomial::<P::Scalar>(ph, i);
+            let den = binomial::<f64>(ph, i);
             for j in i.saturating_sub(t)..=p.min(i) {
-                coef[i][j] = binomial::<P::Scalar>(p, j) * binomial::<P::Scalar>(t, i - j) / den;
+                coef[i][j] = P::Scalar::from_f64(
+                    binomial::<f64>(p, j) * binomial::<f64>(t, i - j) / den,
+                );
             }
         }
         let mut pts: Vec<P> = Vec::with_capacity(segs.len() * ph + 1);

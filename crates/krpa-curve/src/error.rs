@@ -39,8 +39,9 @@ pub enum CurveError {
         /// The count given.
         got: usize,
     },
-    /// A rational weight is not finite and positive.
-    #[error("weight {index} is {value}; weights must be finite and positive")]
+    /// A rational weight is not finite and positive, or is subnormal (below the smallest
+    /// normal number of the scalar type).
+    #[error("weight {index} is {value}; weights must be finite, positive and normal")]
     InvalidWeight {
         /// Index of the weight.
         index: usize,
@@ -102,6 +103,13 @@ pub enum CurveError {
     Singular {
         /// Which system.
         what: &'static str,
+    },
+    /// The integrand of an arc-length integral, the speed `|C'(t)|`, is NaN or infinite at
+    /// `t` (control points so large that the derivative overflows, or NaN inside).
+    #[error("the speed |C'(t)| is not finite at t = {t}")]
+    SpeedNotFinite {
+        /// The parameter where it was found, widened to f64.
+        t: f64,
     },
     /// Any other invalid argument, with its explanation.
     #[error("invalid argument: {0}")]

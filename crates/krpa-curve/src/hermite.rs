@@ -243,7 +243,7 @@ impl<P: Linear> ParametricCurve for HermiteCurve<P> {
     /// `C^(k)(u) = h^-k [H0^(k)(s) P0 + H1^(k)(s) h T0 + H2^(k)(s) h T1 + H3^(k)(s) P1]`.
     fn derivatives_into(&self, u: P::Scalar, out: &mut [P]) {
         let h = self.domain.length();
-        let s = self.domain.normalize(self.domain.clamp(u));
+        let s = self.domain.normalize(crate::clamp_nan(&self.domain, u));
         let ht0 = self.t0.scale(h);
         let ht1 = self.t1.scale(h);
         let inv_h = h.recip();
@@ -625,7 +625,7 @@ impl<P: Linear> ParametricCurve for HermiteSpline<P> {
     }
 
     fn derivatives_into(&self, t: P::Scalar, out: &mut [P]) {
-        let t = self.domain().clamp(t);
+        let t = crate::clamp_nan(&self.domain(), t);
         let i = self.segment_index(t);
         if let Some(seg) = self.segment(i) {
             seg.derivatives_into(t, out);

@@ -7,9 +7,12 @@
 //! from the sum of the estimates over its two halves by more than its share of `accuracy`
 //! is bisected recursively. `accuracy` is an absolute error in length, in the units of the
 //! points. The share halves with each bisection, and a panel is also accepted when the
-//! difference is at the level of rounding (`16 eps` of its length) or after 40 bisections,
-//! so the recursion always ends. Speeds with kinks or cusps (piecewise curves evaluated
-//! across their joints, singular points) converge more slowly but still converge.
+//! difference is at the level of rounding (`16 eps` of its length), after 40 bisections, or
+//! once one integral has made 2^16 bisections in all, so the work is bounded whatever the
+//! curve. Speeds with kinks or cusps (piecewise curves evaluated across their joints,
+//! singular points) converge more slowly but still converge. A speed that is NaN or
+//! infinite somewhere (control points near the overflow threshold, whose derivative
+//! overflows) is reported as [`CurveError::SpeedNotFinite`] instead of summed.
 
 use crate::{CurveError, ParametricCurve};
 use krpa_core::prelude::*;
@@ -36,6 +39,8 @@ const GL7_WEIGHTS: [f64; 4] = [
 const MAX_DEPTH: u32 = 40;
 /// Initial number of panels.
 const INITIAL_PANELS: usize = 8;
+/// The most bisections one integral makes; past it, panels are accepted as they are.
+const MAX_BISECTIONS: usize = 1 << 16;
 
 /// `integral_a^b f` by the 7-point Gauss-Legendre rule.
 pub(crate) fn gauss_legendre_7<S: Real>(a: S, b: S, f: &mut impl FnMut(S) -> S) -> S {
@@ -50,32 +55,54 @@ pub(crate) fn gauss_legendre_7<S: Real>(a: S, b: S, f: &mut impl FnMut(S) -> S) 
     sum * rad
 }
 
+/// The integral over `[a, b]` of a panel whose one-panel estimate is `whole`, bisected
+/// while the two halves disagree with it; `budget` counts the bisections left.
 fn adaptive<S: Real>(
     a: S,
     b: S,
     whole: S,
     accuracy: S,
     depth: u32,
+    budget: &mut usize,
     f: &mut impl FnMut(S) -> S,
-) -> S {
+) -> Result<S, CurveError> {
     let mid = (a + b) * S::from_f64(0.5);
     let left = gauss_legendre_7(a, mid, f);
     let right = gauss_legendre_7(mid, b, f);
     let both = left + right;
+    if !both.is_finite() {
+        return Err(CurveError::SpeedNotFinite { t: mid.as_f64() });
+    }
     let diff = (both - whole).abs();
     let rounding = S::from_f64(16.0) * S::EPSILON_REL * both.abs();
-    if diff <= accuracy || diff <= rounding || depth >= MAX_DEPTH || !(mid > a && mid < b) {
-        return both;
+    if diff <= accuracy
+        || diff <= rounding
+        || depth >= MAX_DEPTH
+        || *budget == 0
+        || !(mid > a && mid < b)
+    {
+        return Ok(both);
     }
+    *budget -= 1;
     let half = accuracy * S::from_f64(0.5);
-    adaptive(a, mid, left, half, depth + 1, f) + adaptive(mid, b, right, half, depth + 1, f)
+    let l = adaptive(a, mid, left, half, depth + 1, budget, f)?;
+    let r = adaptive(mid, b, right, half, depth + 1, budget, f)?;
+    Ok(l + r)
 }
 
-/// `integral_a^b f` by adaptive Gauss-Legendre quadrature to the absolute `accuracy`.
-pub(crate) fn integrate<S: Real>(a: S, b: S, accuracy: S, f: &mut impl FnMut(S) -> S) -> S {
+/// `integral_a^b f` by adaptive Gauss-Legendre quadrature to the absolute `accuracy`, or
+/// [`CurveError::SpeedNotFinite`] when `f` is NaN or infinite at a node (or the sum
+/// overflows).
+pub(crate) fn integrate<S: Real>(
+    a: S,
+    b: S,
+    accuracy: S,
+    f: &mut impl FnMut(S) -> S,
+) -> Result<S, CurveError> {
     if a == b {
-        return S::zero();
+        return Ok(S::zero());
     }
+    let mut budget = MAX_BISECTIONS;
     let n = S::from_usize(INITIAL_PANELS);
     let share = accuracy / n;
     let mut total = S::zero();
@@ -87,10 +114,18 @@ pub(crate) fn integrate<S: Real>(a: S, b: S, accuracy: S, f: &mut impl FnMut(S) 
             a + (b - a) * (S::from_usize(i) / n)
         };
         let whole = gauss_legendre_7(lo, hi, f);
-        total += adaptive(lo, hi, whole, share, 0, f);
+        if !whole.is_finite() {
+            let mid = (lo + hi) * S::from_f64(0.5);
+            return Err(CurveError::SpeedNotFinite { t: mid.as_f64() });
+        }
+        total += adaptive(lo, hi, whole, share, 0, &mut budget, f)?;
         lo = hi;
     }
-    total
+    if total.is_finite() {
+        Ok(total)
+    } else {
+        Err(CurveError::SpeedNotFinite { t: b.as_f64() })
+    }
 }
 
 fn check_accuracy<S: Real>(accuracy: S) -> Result<(), CurveError> {
@@ -131,8 +166,21 @@ where
     let mut buf = [C::Point::zero(); 2];
     move |t| {
         curve.derivatives_into(t, &mut buf);
-        buf[1].norm()
+        robust_norm(buf[1])
     }
+}
+
+/// `|v|`, rescaled when the sum of squares overflows although the components are finite
+/// (derivatives of size 1e200 have a finite length, but their squares overflow).
+fn robust_norm<P: Euclidean>(v: P) -> P::Scalar {
+    let n = v.norm();
+    if n.is_finite() {
+        return n;
+    }
+    // sqrt(MIN_POSITIVE) * eps: 3e-170 for f64, 1e-26 for f32; the scaled components'
+    // squares then fit, and the length is scaled back (infinite only if it really is).
+    let s = P::Scalar::min_positive_value().sqrt() * P::Scalar::EPSILON_REL;
+    v.scale(s).norm() / s
 }
 
 /// The arc length `integral_{t0}^{t1} |C'(t)| dt` of `curve` over `[t0, t1]`, to the
@@ -140,9 +188,10 @@ where
 /// `t0 == t1` gives zero.
 ///
 /// Errors: [`CurveError::InvalidArgument`] when `accuracy` is not finite and positive,
-/// [`CurveError::NotFinite`] for a NaN or infinite parameter, and
+/// [`CurveError::NotFinite`] for a NaN or infinite parameter,
 /// [`CurveError::ParameterOutOfRange`] when `t0` is outside the domain or `t1` is outside
-/// `[t0, domain.hi]`.
+/// `[t0, domain.hi]`, and [`CurveError::SpeedNotFinite`] when the speed is NaN or infinite
+/// somewhere (for example control points of size 1e308, whose differences overflow).
 ///
 /// Reference: Abramowitz and Stegun, 25.4.29; Farin, *Curves and Surfaces for CAGD*,
 /// 5th ed., section 11.1 (arc length).
@@ -182,12 +231,13 @@ where
             hi: hi.as_f64(),
         });
     }
-    Ok(integrate(t0, t1, accuracy, &mut speed(curve)))
+    integrate(t0, t1, accuracy, &mut speed(curve))
 }
 
 /// The total arc length of `curve` over its whole domain, to the absolute `accuracy`.
 ///
-/// Errors: [`CurveError::InvalidArgument`] when `accuracy` is not finite and positive.
+/// Errors: [`CurveError::InvalidArgument`] when `accuracy` is not finite and positive;
+/// [`CurveError::SpeedNotFinite`] as [`curve_arc_length`].
 ///
 /// ```
 /// use krpa_curve::{BezierCurve, total_arc_length};
@@ -213,7 +263,7 @@ fn solve_length<C>(
     base_len: Scalar<C>,
     target: Scalar<C>,
     accuracy: Scalar<C>,
-) -> Scalar<C>
+) -> Result<Scalar<C>, CurveError>
 where
     C: ParametricCurve,
     C::Point: Euclidean,
@@ -233,13 +283,13 @@ where
     let mut known_len = base_len;
     for _ in 0..100 {
         let len = if t >= known_t {
-            known_len + integrate(known_t, t, quad_acc, &mut sp)
+            known_len + integrate(known_t, t, quad_acc, &mut sp)?
         } else {
-            known_len - integrate(t, known_t, quad_acc, &mut sp)
+            known_len - integrate(t, known_t, quad_acc, &mut sp)?
         };
         let f = len - target;
         if f.abs() <= accuracy * half {
-            return t;
+            return Ok(t);
         }
         if f < Scalar::<C>::zero() {
             lo = t;
@@ -257,11 +307,11 @@ where
         };
         if !(next > lo && next < hi) || hi - lo <= Scalar::<C>::EPSILON_REL * (hi.abs() + lo.abs())
         {
-            return t;
+            return Ok(t);
         }
         t = next;
     }
-    t
+    Ok(t)
 }
 
 /// The parameter `t` at which the arc length from the start of the domain equals `s`:
@@ -276,7 +326,8 @@ where
 /// Errors: [`CurveError::InvalidArgument`] when `accuracy` is not finite and positive,
 /// [`CurveError::NotFinite`] when `s` is NaN or infinite, and
 /// [`CurveError::ParameterOutOfRange`] when `s` is outside `[0, L]` by more than `accuracy`
-/// (lengths inside that slack are clamped).
+/// (lengths inside that slack are clamped), [`CurveError::SpeedNotFinite`] as
+/// [`curve_arc_length`].
 ///
 /// Reference: Farin, *Curves and Surfaces for CAGD*, 5th ed., section 11.1; Wang, Sederberg
 /// and Saito, "Arc-length parametrization" (Newton on the length function).
@@ -310,7 +361,7 @@ where
         d.hi(),
         accuracy * Scalar::<C>::from_f64(0.25),
         &mut speed(curve),
-    );
+    )?;
     if s < -accuracy || s > total + accuracy {
         return Err(CurveError::ParameterOutOfRange {
             what: "arc length",
@@ -325,7 +376,7 @@ where
     if s >= total {
         return Ok(d.hi());
     }
-    Ok(solve_length(
+    solve_length(
         curve,
         d.lo(),
         d.hi(),
@@ -333,7 +384,7 @@ where
         Scalar::<C>::zero(),
         s,
         accuracy,
-    ))
+    )
 }
 
 /// A table of cumulative arc lengths `s_i = length(t_0, t_i)` at `n + 1` equally spaced
@@ -362,8 +413,9 @@ impl<S: Real> ArcLengthTable<S> {
     /// Builds the table with `intervals` equal parameter intervals, each length to
     /// `accuracy / intervals` so that the total is within `accuracy`.
     ///
-    /// Errors: [`CurveError::InvalidArgument`] when `intervals == 0` or `accuracy` is not
-    /// finite and positive.
+    /// Errors: [`CurveError::InvalidArgument`] when `intervals == 0`, when `intervals + 1`
+    /// entries cannot be allocated, or `accuracy` is not finite and positive;
+    /// [`CurveError::SpeedNotFinite`] as [`curve_arc_length`].
     pub fn new<C>(curve: &C, intervals: usize, accuracy: S) -> Result<Self, CurveError>
     where
         C: ParametricCurve,
@@ -379,8 +431,15 @@ impl<S: Real> ArcLengthTable<S> {
         let n = S::from_usize(intervals);
         let share = accuracy / n;
         let mut sp = speed(curve);
-        let mut params = Vec::with_capacity(intervals + 1);
-        let mut lengths = Vec::with_capacity(intervals + 1);
+        let too_many = || {
+            CurveError::InvalidArgument(format!(
+                "an arc-length table of {intervals} intervals cannot be allocated"
+            ))
+        };
+        let entries = intervals.checked_add(1).ok_or_else(too_many)?;
+        let (mut params, mut lengths) = (Vec::new(), Vec::new());
+        params.try_reserve_exact(entries).map_err(|_| too_many())?;
+        lengths.try_reserve_exact(entries).map_err(|_| too_many())?;
         params.push(d.lo());
         lengths.push(S::zero());
         let mut acc = S::zero();
@@ -391,7 +450,7 @@ impl<S: Real> ArcLengthTable<S> {
                 d.denormalize(S::from_usize(i) / n)
             };
             let prev = params[i - 1];
-            acc += integrate(prev, t, share, &mut sp);
+            acc += integrate(prev, t, share, &mut sp)?;
             params.push(t);
             lengths.push(acc);
         }
@@ -457,7 +516,7 @@ impl<S: Real> ArcLengthTable<S> {
         if self.lengths[i] == s {
             return Ok(self.params[i]);
         }
-        Ok(solve_length(
+        solve_length(
             curve,
             self.params[i],
             self.params[i + 1],
@@ -465,14 +524,15 @@ impl<S: Real> ArcLengthTable<S> {
             self.lengths[i],
             s,
             self.accuracy,
-        ))
+        )
     }
 
     /// `count` parameters at equal arc-length spacing `L / (count - 1)` from the start to the
     /// end, for uniform-length resampling (`count == 1` gives the start only). Each is
     /// accurate to the table's accuracy in length.
     ///
-    /// Errors: [`CurveError::InvalidArgument`] when `count == 0`.
+    /// Errors: [`CurveError::InvalidArgument`] when `count == 0` or `count` samples cannot
+    /// be allocated; [`CurveError::SpeedNotFinite`] as [`curve_arc_length`].
     pub fn uniform_parameters<C>(&self, curve: &C, count: usize) -> Result<Vec<S>, CurveError>
     where
         C: ParametricCurve,
@@ -488,15 +548,15 @@ impl<S: Real> ArcLengthTable<S> {
         }
         let total = self.total_length();
         let step = S::from_usize(count - 1);
-        (0..count)
-            .map(|k| {
-                if k + 1 == count {
-                    Ok(self.params[self.params.len() - 1])
-                } else {
-                    self.parameter_at(curve, total * S::from_usize(k) / step)
-                }
-            })
-            .collect()
+        let mut out = Vec::new();
+        out.try_reserve_exact(count).map_err(|_| {
+            CurveError::InvalidArgument(format!("{count} samples cannot be allocated"))
+        })?;
+        for k in 0..count - 1 {
+            out.push(self.parameter_at(curve, total * S::from_usize(k) / step)?);
+        }
+        out.push(self.params[self.params.len() - 1]);
+        Ok(out)
     }
 }
 
@@ -525,7 +585,7 @@ mod tests {
     #[test]
     fn adaptive_integral_of_sqrt_meets_accuracy() {
         // integral_0^1 sqrt(x) = 2/3, with an endpoint singularity in the derivative.
-        let got = integrate(0.0_f64, 1.0, 1e-10, &mut |x: f64| x.sqrt());
+        let got = integrate(0.0_f64, 1.0, 1e-10, &mut |x: f64| x.sqrt()).unwrap();
         assert!((got - 2.0 / 3.0).abs() < 1e-10);
     }
 }

@@ -47,6 +47,13 @@ pub mod subdivision;
 pub use error::CurveError;
 pub use traits::ParametricCurve;
 
+/// `t` clamped into `d`, NaN left as NaN (so that evaluation at NaN gives NaN; see
+/// [`ParametricCurve`]).
+#[inline(always)]
+pub(crate) fn clamp_nan<S: krpa_core::Real>(d: &krpa_core::Interval<S>, t: S) -> S {
+    if t.is_nan() { t } else { d.clamp(t) }
+}
+
 pub use bezier::*;
 pub use bspline::*;
 pub use conics::*;

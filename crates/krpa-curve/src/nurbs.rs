@@ -34,8 +34,10 @@ pub struct NurbsCurve<P: Linear> {
     hom: BSplineCurve<Homogeneous<P>>,
 }
 
+/// A weight must be finite and at least the smallest normal number: a subnormal weight
+/// loses its precision and its reciprocal overflows, so the curve would evaluate to NaN.
 fn check_weight<S: Real>(index: usize, w: S) -> Result<(), CurveError> {
-    if !(w.is_finite() && w > S::zero()) {
+    if !(w.is_finite() && w >= S::min_positive_value()) {
         return Err(CurveError::InvalidWeight {
             index,
             value: w.as_f64(),

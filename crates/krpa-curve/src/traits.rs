@@ -6,7 +6,9 @@ use krpa_core::{Interval, Linear};
 ///
 /// Evaluation clamps the parameter into [`domain`](ParametricCurve::domain): `C(t)` for
 /// `t < a` is `C(a)` and for `t > b` is `C(b)`, and derivatives likewise are those at the
-/// clamped parameter. Metric algorithms (arc length, Frenet frame, nearest point) are written
+/// clamped parameter. A NaN parameter gives NaN in every coordinate (these evaluators are
+/// infallible; the fallible operations, such as splitting and arc length, reject a NaN
+/// parameter with [`CurveError::NotFinite`](crate::CurveError::NotFinite)). Metric algorithms (arc length, Frenet frame, nearest point) are written
 /// against this trait, so they serve every curve type.
 ///
 /// ```

@@ -82,7 +82,7 @@ fn quadratic_power_form_and_elevation_by_hand() {
         c.to_power_coefficients(),
         vec![[0.0, 0.0], [2.0, 4.0], [0.0, -4.0]]
     );
-    let e = c.elevated(1);
+    let e = c.elevated(1).unwrap();
     let want: [[f64; 2]; 4] = [
         [0.0, 0.0],
         [2.0 / 3.0, 4.0 / 3.0],
@@ -190,7 +190,8 @@ fn clamping_and_nan() {
     let c = BezierCurve::new(vec![1.0_f64, 5.0, 2.0, 7.0]).unwrap();
     assert_eq!(c.point(-3.0), 1.0);
     assert_eq!(c.point(3.0), 7.0);
-    assert_eq!(c.point(f64::NAN), 1.0);
+    // The infallible evaluators give NaN at a NaN parameter (not the start point).
+    assert!(c.point(f64::NAN).is_nan());
     assert_eq!(c.point_and_derivative(2.0), c.point_and_derivative(1.0));
 }
 
@@ -309,7 +310,7 @@ proptest! {
     #[test]
     fn elevation_preserves_curve(p in arb_points(2, 7), r in 0usize..4, t in 0.0..=1.0_f64) {
         let c = BezierCurve::new(p.clone()).unwrap();
-        let e = c.elevated(r);
+        let e = c.elevated(r).unwrap();
         prop_assert_eq!(e.degree(), c.degree() + r);
         prop_assert!(close(e.point(t), c.point(t), 1e-12 * scale_of(&p)));
     }
@@ -318,7 +319,7 @@ proptest! {
     #[test]
     fn reduce_inverts_elevate(p in arb_points(2, 8)) {
         let c = BezierCurve::new(p.clone()).unwrap();
-        let (r, bound) = c.elevated(1).reduced().unwrap();
+        let (r, bound) = c.elevated(1).unwrap().reduced().unwrap();
         let tol = 1e-12 * scale_of(&p);
         prop_assert_eq!(r.degree(), c.degree());
         for (a, b) in r.control_points().iter().zip(&p) {
