@@ -107,11 +107,12 @@ pub enum KnotError {
 /// Reserves room for exactly `count` values, or reports [`KnotError::TooLarge`].
 fn try_with_capacity<S>(what: &'static str, count: usize) -> Result<Vec<S>, KnotError> {
     let mut v = Vec::new();
-    v.try_reserve_exact(count).map_err(|_| KnotError::TooLarge {
-        what,
-        count,
-        unit: "knots",
-    })?;
+    v.try_reserve_exact(count)
+        .map_err(|_| KnotError::TooLarge {
+            what,
+            count,
+            unit: "knots",
+        })?;
     Ok(v)
 }
 
@@ -304,13 +305,11 @@ impl<S: Real> KnotVector<S> {
                 needed,
             });
         }
-        let wrapped = n_unique
-            .checked_add(degree)
-            .ok_or(KnotError::TooLarge {
-                what: "periodic knot vector",
-                count: usize::MAX,
-                unit: "control points",
-            })?;
+        let wrapped = n_unique.checked_add(degree).ok_or(KnotError::TooLarge {
+            what: "periodic knot vector",
+            count: usize::MAX,
+            unit: "control points",
+        })?;
         Self::uniform(wrapped, degree)
     }
 
@@ -606,8 +605,7 @@ impl<S: Real> KnotVector<S> {
         };
         let rows = d.checked_add(1).ok_or(too_large(usize::MAX))?;
         let mut ders: Vec<Vec<S>> = Vec::new();
-        ders.try_reserve_exact(rows)
-            .map_err(|_| too_large(rows))?;
+        ders.try_reserve_exact(rows).map_err(|_| too_large(rows))?;
         let p = self.degree;
         let u = self.clamp(u);
         let k = &self.knots;
@@ -718,13 +716,11 @@ fn check_uniform_args(n_points: usize, degree: usize) -> Result<usize, KnotError
             needed,
         });
     }
-    n_points
-        .checked_add(needed)
-        .ok_or(KnotError::TooLarge {
-            what: "uniform knot vector",
-            count: usize::MAX,
-            unit: "knots",
-        })
+    n_points.checked_add(needed).ok_or(KnotError::TooLarge {
+        what: "uniform knot vector",
+        count: usize::MAX,
+        unit: "knots",
+    })
 }
 
 /// The `p + 1` non-zero basis functions of degree `p` at `u`, in the span `span` of the

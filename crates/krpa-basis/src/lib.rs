@@ -42,9 +42,10 @@ pub mod matrix;
 pub mod triangle;
 
 pub use bernstein::{
-    bernstein, bernstein_all, bernstein_all_into, bernstein_ders, bernstein_to_power_matrix,
-    bezier_to_power, binomial, elevate_bezier_points, elevate_bezier_points_by, elevation_matrix,
-    elevation_matrix_by, horner, MAX_ELEVATED_DEGREE, power_to_bernstein_matrix, power_to_bezier,
+    MAX_ELEVATED_DEGREE, bernstein, bernstein_all, bernstein_all_into, bernstein_ders,
+    bernstein_to_power_matrix, bezier_to_power, binomial, elevate_bezier_points,
+    elevate_bezier_points_by, elevation_matrix, elevation_matrix_by, horner,
+    power_to_bernstein_matrix, power_to_bezier,
 };
 pub use blossom::{bezier_blossom, bspline_blossom};
 pub use error::BasisError;

@@ -72,7 +72,13 @@ fn subnormal_knot_spacing_is_rejected() {
     let tiny = 1e-310_f64;
     assert!(tiny > 0.0 && tiny < f64::MIN_POSITIVE);
     let e = KnotVector::new(vec![0.0, 0.0, tiny, tiny], 1).unwrap_err();
-    assert_eq!(e, KnotError::SubnormalSpacing { index: 1, gap: tiny });
+    assert_eq!(
+        e,
+        KnotError::SubnormalSpacing {
+            index: 1,
+            gap: tiny
+        }
+    );
     let e = KnotVector::new(vec![0.0_f32, 0.0, 1e-45, 1.0, 1.0], 1).unwrap_err();
     assert!(matches!(e, KnotError::SubnormalSpacing { index: 1, .. }));
     // The smallest normal spacing is accepted and evaluates to finite values.
@@ -156,6 +162,9 @@ fn elevation_past_the_limit_is_an_error_and_f32_elevation_is_finite() {
     let q32 = elevate_bezier_points_by(&p32, 198).unwrap();
     let q64 = elevate_bezier_points_by(&p, 198).unwrap();
     for (a, b) in q32.iter().zip(&q64) {
-        assert!(a.is_finite() && (f64::from(*a) - b).abs() < 1e-6, "{a} vs {b}");
+        assert!(
+            a.is_finite() && (f64::from(*a) - b).abs() < 1e-6,
+            "{a} vs {b}"
+        );
     }
 }

@@ -541,11 +541,9 @@ impl<P: Linear> BezierCurve<P> {
         } else {
             krpa_basis::elevate_bezier_points_by(&self.points, r)
         };
-        let points = elevated.map_err(|_| {
-            CurveError::InvalidDegree {
-                degree: self.degree().saturating_add(r),
-                points: self.points.len(),
-            }
+        let points = elevated.map_err(|_| CurveError::InvalidDegree {
+            degree: self.degree().saturating_add(r),
+            points: self.points.len(),
         })?;
         Ok(Self { points })
     }

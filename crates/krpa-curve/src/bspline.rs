@@ -1416,9 +1416,8 @@ impl<P: Linear> BSplineCurve<P> {
         for i in 0..=ph {
             let den = binomial::<f64>(ph, i);
             for j in i.saturating_sub(t)..=p.min(i) {
-                coef[i][j] = P::Scalar::from_f64(
-                    binomial::<f64>(p, j) * binomial::<f64>(t, i - j) / den,
-                );
+                coef[i][j] =
+                    P::Scalar::from_f64(binomial::<f64>(p, j) * binomial::<f64>(t, i - j) / den);
             }
         }
         let mut pts: Vec<P> = Vec::with_capacity(segs.len() * ph + 1);

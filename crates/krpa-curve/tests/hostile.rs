@@ -71,7 +71,11 @@ impl ParametricCurve for Jump {
         Interval::unit()
     }
     fn derivatives_into(&self, t: f64, out: &mut [f64]) {
-        let v = if t > std::f64::consts::FRAC_1_SQRT_2 { 2.0 } else { 1.0 };
+        let v = if t > std::f64::consts::FRAC_1_SQRT_2 {
+            2.0
+        } else {
+            1.0
+        };
         for (k, o) in out.iter_mut().enumerate() {
             *o = match k {
                 0 => t,
@@ -110,7 +114,10 @@ fn bezier_elevated_by_a_huge_amount_is_an_error() {
     let c = BezierCurve::new(vec![0.0_f64, 1.0, 0.5]).unwrap();
     // Before: the point count wrapped and the result had no control points.
     for r in [usize::MAX - 1, usize::MAX, MAX_ELEVATED_DEGREE] {
-        assert!(matches!(c.elevated(r), Err(CurveError::InvalidDegree { .. })));
+        assert!(matches!(
+            c.elevated(r),
+            Err(CurveError::InvalidDegree { .. })
+        ));
     }
     let e = c.elevated(MAX_ELEVATED_DEGREE - 2).unwrap();
     assert_eq!(e.degree(), MAX_ELEVATED_DEGREE);
@@ -150,7 +157,10 @@ fn subnormal_weights_are_rejected() {
         }
     );
     let all_tiny = NurbsCurve::new(vec![0.0, 1.0, 2.0], vec![tiny; 3], kv.clone());
-    assert!(matches!(all_tiny, Err(CurveError::InvalidWeight { index: 0, .. })));
+    assert!(matches!(
+        all_tiny,
+        Err(CurveError::InvalidWeight { index: 0, .. })
+    ));
     // The smallest normal weight is accepted and evaluates to a finite point.
     let w = f64::MIN_POSITIVE;
     let c = NurbsCurve::new(vec![0.0_f64, 1.0, 2.0], vec![w; 3], kv).unwrap();
@@ -161,21 +171,34 @@ fn subnormal_weights_are_rejected() {
 fn subnormal_knot_spacing_is_rejected_by_curves() {
     let e = BSplineCurve::from_knot_values(vec![0.0_f64, 1.0], vec![0.0, 0.0, 1e-310, 1e-310], 1)
         .unwrap_err();
-    assert!(matches!(e, CurveError::Knot(krpa_basis::KnotError::SubnormalSpacing { .. })));
+    assert!(matches!(
+        e,
+        CurveError::Knot(krpa_basis::KnotError::SubnormalSpacing { .. })
+    ));
 }
 
 #[test]
 fn nan_parameter_gives_nan_from_every_infallible_evaluator() {
     let bez = BezierCurve::new(vec![[0.0_f64, 0.0], [1.0, 2.0], [3.0, 1.0], [4.0, 0.0]]).unwrap();
     let bs = BSplineCurve::clamped_uniform(
-        vec![[0.0_f64, 0.0], [1.0, 2.0], [3.0, 1.0], [4.0, 0.0], [5.0, 2.0]],
+        vec![
+            [0.0_f64, 0.0],
+            [1.0, 2.0],
+            [3.0, 1.0],
+            [4.0, 0.0],
+            [5.0, 2.0],
+        ],
         3,
     )
     .unwrap();
     let kv = KnotVector::clamped_uniform(3, 2).unwrap();
     let h = std::f64::consts::FRAC_1_SQRT_2;
-    let nurbs = NurbsCurve::new(vec![[1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], vec![1.0, h, 1.0], kv)
-        .unwrap();
+    let nurbs = NurbsCurve::new(
+        vec![[1.0, 0.0], [1.0, 1.0], [0.0, 1.0]],
+        vec![1.0, h, 1.0],
+        kv,
+    )
+    .unwrap();
     let herm = HermiteSpline::catmull_rom(vec![[0.0_f64, 0.0], [1.0, 2.0], [3.0, 1.0]]).unwrap();
     let nan2 = |p: [f64; 2]| p[0].is_nan() && p[1].is_nan();
     // Before: every one of these returned the start point.

@@ -156,11 +156,13 @@ pub fn sample_height_field<E: ExplicitSurface + ?Sized>(
             budget: max_cells,
         });
     }
-    let (sx, sy) = (cells[0] + 1, cells[1] + 1);
-    let nv = sx as u128 * sy as u128;
+    // In u128, so that `usize::MAX` cells (allowed by a budget of u64::MAX) cannot wrap.
+    let (sx, sy) = (cells[0] as u128 + 1, cells[1] as u128 + 1);
+    let nv = sx * sy;
     if nv > u128::from(u32::MAX) {
         return Err(ImplicitError::TooManyVertices);
     }
+    let (sx, sy) = (cells[0] + 1, cells[1] + 1);
     let nv = sx * sy;
     let mut positions = Vec::with_capacity(nv);
     let mut normals = Vec::with_capacity(nv);

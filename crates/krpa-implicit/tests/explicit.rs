@@ -125,3 +125,14 @@ fn bad_input_gives_typed_errors() {
         Err(ImplicitError::NonFiniteValue { .. })
     ));
 }
+
+/// Issue 12: `usize::MAX` cells under a budget of `u64::MAX` wrapped `cells + 1` (a panic
+/// in debug builds, a wrong vertex count in release); now a typed error.
+#[test]
+fn height_field_with_usize_max_cells_is_too_many_vertices() {
+    let h = FnHeight::new(|_: f64, _: f64| 0.0, |_: f64, _: f64| [0.0, 0.0]);
+    for cells in [[usize::MAX, 1], [1, usize::MAX]] {
+        let e = sample_height_field(&h, iv(0.0, 1.0), iv(0.0, 1.0), cells, u64::MAX).unwrap_err();
+        assert_eq!(e, ImplicitError::TooManyVertices);
+    }
+}

@@ -82,7 +82,7 @@ fn ellipsoid_derivatives<P: Coordinates>(
     out: &mut [P],
 ) {
     let (du, dv) = latlong_domain::<P::Scalar>();
-    let (u, v) = (du.clamp(u), dv.clamp(v));
+    let (u, v) = (crate::clamp_nan(&du, u), crate::clamp_nan(&dv, v));
     let (su, cu) = u.sin_cos();
     let (sv, cv) = v.sin_cos();
     let w = d + 1;
@@ -172,8 +172,8 @@ impl<P: Coordinates + Cross> Sphere<P> {
     /// ```
     pub fn unit_normal(&self, u: P::Scalar, v: P::Scalar) -> P {
         let (du, dv) = latlong_domain::<P::Scalar>();
-        let (su, cu) = du.clamp(u).sin_cos();
-        let v = dv.clamp(v);
+        let (su, cu) = crate::clamp_nan(&du, u).sin_cos();
+        let v = crate::clamp_nan(&dv, v);
         if v.abs() >= dv.hi() {
             // Exactly +-e3 at the poles (cos(pi/2) rounds to 6e-17, not 0).
             return point3(P::Scalar::zero(), P::Scalar::zero(), v.signum());
@@ -262,8 +262,8 @@ impl<P: Coordinates + Cross> Ellipsoid<P> {
     /// ```
     pub fn unit_normal(&self, u: P::Scalar, v: P::Scalar) -> P {
         let (du, dv) = latlong_domain::<P::Scalar>();
-        let (su, cu) = du.clamp(u).sin_cos();
-        let v = dv.clamp(v);
+        let (su, cu) = crate::clamp_nan(&du, u).sin_cos();
+        let v = crate::clamp_nan(&dv, v);
         if v.abs() >= dv.hi() {
             return point3(P::Scalar::zero(), P::Scalar::zero(), v.signum());
         }
@@ -365,8 +365,8 @@ impl<P: Coordinates + Cross> Torus<P> {
     /// ```
     pub fn unit_normal(&self, u: P::Scalar, v: P::Scalar) -> P {
         let (du, dv) = self.domain();
-        let (su, cu) = du.clamp(u).sin_cos();
-        let (sv, cv) = dv.clamp(v).sin_cos();
+        let (su, cu) = crate::clamp_nan(&du, u).sin_cos();
+        let (sv, cv) = crate::clamp_nan(&dv, v).sin_cos();
         point3(cv * cu, cv * su, sv)
     }
 }
@@ -380,7 +380,7 @@ impl<P: Coordinates + Cross> ParametricSurface for Torus<P> {
     }
     fn derivatives_into(&self, u: P::Scalar, v: P::Scalar, d: usize, out: &mut [P]) {
         let (du, dv) = self.domain();
-        let (u, v) = (du.clamp(u), dv.clamp(v));
+        let (u, v) = (crate::clamp_nan(&du, u), crate::clamp_nan(&dv, v));
         let (su, cu) = u.sin_cos();
         let (sv, cv) = v.sin_cos();
         let w = d + 1;

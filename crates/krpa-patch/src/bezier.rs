@@ -13,9 +13,16 @@ use krpa_core::Interval;
 use krpa_core::prelude::*;
 use krpa_curve::BezierCurve;
 
+/// `t` clamped into `[0, 1]`; NaN stays NaN (evaluation at NaN gives NaN).
 #[inline(always)]
 fn clamp01<S: Real>(t: S) -> S {
-    t.max(S::zero()).min(S::one())
+    if t < S::zero() {
+        S::zero()
+    } else if t > S::one() {
+        S::one()
+    } else {
+        t
+    }
 }
 
 /// All Bernstein polynomials `B_{i,n}(t)` into `b[..=n]` (*The NURBS Book* A1.3), through
@@ -280,7 +287,8 @@ impl<P: Linear> BezierSurface<P> {
     /// whose control points are the de Casteljau values of the columns at `u`.
     ///
     /// # Errors
-    /// None in practice; carries [`PatchError::Curve`].
+    /// [`PatchError::Curve`] with [`krpa_curve::CurveError::InvalidDegree`] when the new
+    /// degree overflows or exceeds [`krpa_basis::MAX_ELEVATED_DEGREE`].
     ///
     /// ```
     /// use krpa_curve::ParametricCurve;
@@ -299,7 +307,8 @@ impl<P: Linear> BezierSurface<P> {
     /// The iso-curve `u -> S(u, v)` at fixed `v` (clamped to `[0, 1]`).
     ///
     /// # Errors
-    /// None in practice; carries [`PatchError::Curve`].
+    /// [`PatchError::Curve`] with [`krpa_curve::CurveError::InvalidDegree`] when the new
+    /// degree overflows or exceeds [`krpa_basis::MAX_ELEVATED_DEGREE`].
     ///
     /// ```
     /// use krpa_curve::ParametricCurve;
@@ -382,7 +391,8 @@ impl<P: Linear> BezierSurface<P> {
     /// that direction, [`BezierCurve::elevated`]). The surface is unchanged.
     ///
     /// # Errors
-    /// None in practice; carries [`PatchError::Curve`].
+    /// [`PatchError::Curve`] with [`krpa_curve::CurveError::InvalidDegree`] when the new
+    /// degree overflows or exceeds [`krpa_basis::MAX_ELEVATED_DEGREE`].
     ///
     /// ```
     /// use krpa_patch::{BezierSurface, ParametricSurface, SurfaceDirection};
@@ -392,7 +402,11 @@ impl<P: Linear> BezierSurface<P> {
     /// assert!((e.point(0.3, 0.6) - s.point(0.3, 0.6)).abs() < 1e-14);
     /// ```
     pub fn elevate_degree(&self, dir: SurfaceDirection, r: usize) -> Result<Self, PatchError> {
-        let c: Vec<_> = self.curves(dir)?.iter().map(|c| c.elevated(r)).collect();
+        let c = self
+            .curves(dir)?
+            .iter()
+            .map(|c| c.elevated(r))
+            .collect::<Result<Vec<_>, _>>()?;
         Self::from_curves(dir, &c)
     }
 }

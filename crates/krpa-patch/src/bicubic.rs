@@ -290,7 +290,7 @@ impl<P: Linear> ParametricSurface for BicubicPatch<P> {
 
     fn derivatives_into(&self, u: P::Scalar, v: P::Scalar, d: usize, out: &mut [P]) {
         let unit = Interval::<P::Scalar>::unit();
-        let (u, v) = (unit.clamp(u), unit.clamp(v));
+        let (u, v) = (crate::clamp_nan(&unit, u), crate::clamp_nan(&unit, v));
         let w = d + 1;
         for o in out.iter_mut().take(w * w) {
             *o = P::zero();

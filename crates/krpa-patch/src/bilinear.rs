@@ -62,7 +62,7 @@ impl<P: Linear> ParametricSurface for BilinearPatch<P> {
 
     fn derivatives_into(&self, u: P::Scalar, v: P::Scalar, d: usize, out: &mut [P]) {
         let (du, dv) = self.domain();
-        let (u, v) = (du.clamp(u), dv.clamp(v));
+        let (u, v) = (crate::clamp_nan(&du, u), crate::clamp_nan(&dv, v));
         let w = d + 1;
         for o in out.iter_mut().take(w * w) {
             *o = P::zero();

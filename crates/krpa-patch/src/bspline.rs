@@ -74,19 +74,34 @@ pub(crate) fn point_is_finite<P: Linear>(p: &P) -> bool {
 }
 
 /// Checks a control grid: `points.len() == n_u * n_v` and every point finite.
+/// That `len == n_u * n_v`, the product checked: [`PatchError::GridOverflow`] when it
+/// overflows, [`PatchError::GridMismatch`] when it differs.
+pub(crate) fn check_grid_len(
+    what: &'static str,
+    len: usize,
+    n_u: usize,
+    n_v: usize,
+) -> Result<(), PatchError> {
+    let expected = n_u
+        .checked_mul(n_v)
+        .ok_or(PatchError::GridOverflow { what, n_u, n_v })?;
+    if len != expected {
+        return Err(PatchError::GridMismatch {
+            what,
+            expected,
+            got: len,
+        });
+    }
+    Ok(())
+}
+
 pub(crate) fn check_grid<P: Linear>(
     what: &'static str,
     points: &[P],
     n_u: usize,
     n_v: usize,
 ) -> Result<(), PatchError> {
-    if points.len() != n_u * n_v {
-        return Err(PatchError::GridMismatch {
-            what,
-            expected: n_u * n_v,
-            got: points.len(),
-        });
-    }
+    check_grid_len(what, points.len(), n_u, n_v)?;
     if let Some(index) = points.iter().position(|p| !point_is_finite(p)) {
         return Err(PatchError::NotFinite {
             what: "control point",
@@ -256,13 +271,12 @@ impl<P: Linear> BSplineSurface<P> {
         knots_u: KnotVector<P::Scalar>,
         knots_v: KnotVector<P::Scalar>,
     ) -> Result<Self, PatchError> {
-        if points.len() != n_u * n_v {
-            return Err(PatchError::GridMismatch {
-                what: "B-spline surface control points (n_u * n_v)",
-                expected: n_u * n_v,
-                got: points.len(),
-            });
-        }
+        check_grid_len(
+            "B-spline surface control points (n_u * n_v)",
+            points.len(),
+            n_u,
+            n_v,
+        )?;
         knots_u
             .check_points(n_u)
             .map_err(|source| PatchError::Knot {

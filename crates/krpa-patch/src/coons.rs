@@ -178,7 +178,7 @@ where
     /// [`ParametricCurve::derivatives_into`] scaled by their domain lengths.
     fn derivatives_into(&self, u: P::Scalar, v: P::Scalar, d: usize, out: &mut [P]) {
         let unit = Interval::<P::Scalar>::unit();
-        let (u, v) = (unit.clamp(u), unit.clamp(v));
+        let (u, v) = (crate::clamp_nan(&unit, u), crate::clamp_nan(&unit, v));
         let w = d + 1;
         let z = P::Scalar::zero();
         let one = P::Scalar::one();

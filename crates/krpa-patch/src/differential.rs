@@ -64,7 +64,7 @@ where
     S::Point: Cross,
 {
     let (du, dv) = s.domain();
-    let (u, v) = (du.clamp(u), dv.clamp(v));
+    let (u, v) = (crate::clamp_nan(&du, u), crate::clamp_nan(&dv, v));
     let (_, su, sv) = s.point_and_partials(u, v);
     if let Some(n) = unit_cross(su, sv) {
         return Some(n);

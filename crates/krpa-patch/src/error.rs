@@ -39,7 +39,7 @@ pub enum PatchError {
         points: usize,
     },
     /// A rational weight is not finite and positive.
-    #[error("weight at ({i}, {j}) is {value}; weights must be finite and positive")]
+    #[error("weight at ({i}, {j}) is {value}; weights must be finite, positive and normal")]
     InvalidWeight {
         /// Row index (u).
         i: usize,
@@ -81,6 +81,26 @@ pub enum PatchError {
     Singular {
         /// Which system.
         what: &'static str,
+    },
+    /// An operation would need more memory than its budget allows (or a size overflows).
+    #[error("{what} needs about {estimated} bytes, over the memory budget of {budget}")]
+    MemoryBudget {
+        /// What was being built.
+        what: &'static str,
+        /// The estimated bytes (saturated at `usize::MAX`).
+        estimated: usize,
+        /// The budget in bytes.
+        budget: usize,
+    },
+    /// A control grid size `n_u * n_v` overflows `usize`.
+    #[error("{what}: the grid size {n_u} x {n_v} overflows")]
+    GridOverflow {
+        /// What was being built.
+        what: &'static str,
+        /// Points along `u`.
+        n_u: usize,
+        /// Points along `v`.
+        n_v: usize,
     },
     /// Any other invalid argument, with its explanation.
     #[error("invalid argument: {0}")]

@@ -40,6 +40,13 @@ pub mod volume;
 pub use error::PatchError;
 pub use traits::ParametricSurface;
 
+/// `t` clamped into `d`, NaN left as NaN (evaluation at a NaN parameter gives NaN; see
+/// [`ParametricSurface`]).
+#[inline(always)]
+pub(crate) fn clamp_nan<S: krpa_core::Real>(d: &krpa_core::Interval<S>, t: S) -> S {
+    if t.is_nan() { t } else { d.clamp(t) }
+}
+
 pub use analytic::*;
 pub use bezier::*;
 pub use bicubic::*;

@@ -43,7 +43,8 @@ pub struct NurbsSurface<P: Linear> {
 
 fn check_weights<S: Real>(ws: impl Iterator<Item = S>, n_v: usize) -> Result<(), PatchError> {
     for (k, w) in ws.enumerate() {
-        if !(w.is_finite() && w > S::zero()) {
+        // Subnormal weights are rejected too: they evaluate to NaN (as for curves).
+        if !(w.is_finite() && w >= S::min_positive_value()) {
             return Err(PatchError::InvalidWeight {
                 i: k / n_v.max(1),
                 j: k % n_v.max(1),
@@ -78,20 +79,18 @@ impl<P: Linear> NurbsSurface<P> {
         knots_u: KnotVector<P::Scalar>,
         knots_v: KnotVector<P::Scalar>,
     ) -> Result<Self, PatchError> {
-        if weights.len() != n_u * n_v {
-            return Err(PatchError::GridMismatch {
-                what: "NURBS surface weights (n_u * n_v)",
-                expected: n_u * n_v,
-                got: weights.len(),
-            });
-        }
-        if points.len() != n_u * n_v {
-            return Err(PatchError::GridMismatch {
-                what: "NURBS surface control points (n_u * n_v)",
-                expected: n_u * n_v,
-                got: points.len(),
-            });
-        }
+        crate::bspline::check_grid_len(
+            "NURBS surface weights (n_u * n_v)",
+            weights.len(),
+            n_u,
+            n_v,
+        )?;
+        crate::bspline::check_grid_len(
+            "NURBS surface control points (n_u * n_v)",
+            points.len(),
+            n_u,
+            n_v,
+        )?;
         check_weights(weights.iter().copied(), n_v)?;
         if let Some(index) = points
             .iter()

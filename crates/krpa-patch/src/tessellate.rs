@@ -27,6 +27,40 @@ use krpa_core::prelude::*;
 use krpa_core::{Coordinates, Cross, Interval};
 use std::collections::HashMap;
 
+/// The default memory budget of one tessellation: 1 GiB for its vertex, normal, parameter
+/// and triangle buffers (and, for the adaptive one, its sample grid). About 11 million
+/// vertices of `[f64; 3]`.
+pub const DEFAULT_MEMORY_BUDGET: usize = 1 << 30;
+
+/// The estimated bytes of a tessellation with `vertices` vertices: position, normal,
+/// parameters and two triangles per vertex, plus `extra_points` more points per vertex
+/// (the adaptive sample grid); saturated at `usize::MAX`.
+fn estimate_bytes<P: Linear>(vertices: usize, extra_points: usize) -> usize {
+    let point = core::mem::size_of::<P>();
+    let per_vertex = point * (2 + extra_points)
+        + core::mem::size_of::<[P::Scalar; 2]>()
+        + 2 * core::mem::size_of::<[u32; 3]>();
+    vertices.saturating_mul(per_vertex)
+}
+
+/// [`PatchError::MemoryBudget`] when `vertices` exceed `budget`.
+fn check_budget<P: Linear>(
+    what: &'static str,
+    vertices: usize,
+    extra_points: usize,
+    budget: usize,
+) -> Result<(), PatchError> {
+    let estimated = estimate_bytes::<P>(vertices, extra_points);
+    if estimated > budget {
+        return Err(PatchError::MemoryBudget {
+            what,
+            estimated,
+            budget,
+        });
+    }
+    Ok(())
+}
+
 /// A triangle mesh with per-vertex positions, unit normals and surface parameters.
 ///
 /// `triangles[t] = [a, b, c]` index the vertex arrays, all of which have the same length.
@@ -352,9 +386,13 @@ where
 /// counter-clockwise in `(u, v)`. No vertex is shared across a periodic seam; see
 /// [`SurfaceTessellation::weld`].
 ///
+/// The buffers are held to [`DEFAULT_MEMORY_BUDGET`]; [`tessellate_grid_with_budget`] takes
+/// another budget.
+///
 /// # Errors
 /// [`PatchError::InvalidArgument`] when `nu < 2` or `nv < 2`, or when `nu * nv` does not fit
-/// 32-bit indices.
+/// 32-bit indices; [`PatchError::MemoryBudget`] when the estimated size of the buffers
+/// exceeds the budget (`tessellate_grid(s, 65536, 65535)` would need about 300 GB).
 ///
 /// ```
 /// use krpa_patch::{Torus, tessellate_grid};
@@ -373,6 +411,33 @@ where
     S: ParametricSurface + ?Sized,
     S::Point: Cross,
 {
+    tessellate_grid_with_budget(surface, nu, nv, DEFAULT_MEMORY_BUDGET)
+}
+
+/// [`tessellate_grid`] with a memory budget of `budget` bytes for the output buffers.
+///
+/// # Errors
+/// As [`tessellate_grid`], with `budget` in place of the default.
+///
+/// ```
+/// use krpa_patch::{PatchError, Sphere, tessellate_grid_with_budget};
+/// let s = Sphere::new([0.0; 3], 1.0).unwrap();
+/// assert!(tessellate_grid_with_budget(&s, 100, 100, 1 << 20).is_ok());
+/// assert!(matches!(
+///     tessellate_grid_with_budget(&s, 1000, 1000, 1 << 20),
+///     Err(PatchError::MemoryBudget { .. })
+/// ));
+/// ```
+pub fn tessellate_grid_with_budget<S>(
+    surface: &S,
+    nu: usize,
+    nv: usize,
+    budget: usize,
+) -> Result<SurfaceTessellation<S::Point>, PatchError>
+where
+    S: ParametricSurface + ?Sized,
+    S::Point: Cross,
+{
     if nu < 2 || nv < 2 {
         return Err(PatchError::InvalidArgument(format!(
             "a grid tessellation needs at least 2 x 2 samples, got {nu} x {nv}"
@@ -382,6 +447,7 @@ where
         .checked_mul(nv)
         .ok_or_else(|| PatchError::InvalidArgument("grid size overflows".into()))?;
     index_u32(count)?;
+    check_budget::<S::Point>("grid tessellation", count, 0, budget)?;
     let (du, dv) = surface.domain();
     let us = grid_params(du, nu);
     let vs = grid_params(dv, nv);
@@ -521,17 +587,22 @@ impl<S: ParametricSurface> ParametricSurface for SurfaceRegion<'_, S> {
         d: usize,
         out: &mut [S::Point],
     ) {
-        self.surface
-            .derivatives_into(self.u.clamp(u), self.v.clamp(v), d, out);
+        self.surface.derivatives_into(
+            crate::clamp_nan(&self.u, u),
+            crate::clamp_nan(&self.v, v),
+            d,
+            out,
+        );
     }
 }
 
 /// Options of the adaptive tessellation.
 ///
 /// ```
-/// use krpa_patch::AdaptiveOptions;
+/// use krpa_patch::{AdaptiveOptions, DEFAULT_MEMORY_BUDGET};
 /// let o = AdaptiveOptions::new(1e-3_f64);
 /// assert_eq!((o.max_depth, o.weld_tolerance), (12, None));
+/// assert_eq!(o.memory_budget, DEFAULT_MEMORY_BUDGET);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AdaptiveOptions<S> {
@@ -539,9 +610,15 @@ pub struct AdaptiveOptions<S> {
     /// triangles, estimated at edge and cell midpoints (a geometric distance, in the units
     /// of the points).
     pub tolerance: S,
-    /// The maximum bisection depth: at most `2^max_depth` segments per edge and grid lines
-    /// per direction. When it is reached the tolerance may not be met.
+    /// The maximum bisection depth: at most `2^max_depth` segments on each boundary edge
+    /// and `2^max_depth` cells (so `2^max_depth + 1` grid lines) in each direction of the
+    /// interior grid. When it is reached the tolerance may not be met.
     pub max_depth: u32,
+    /// The memory budget in bytes: the tessellation stops with
+    /// [`PatchError::MemoryBudget`] before its estimated buffers (vertices, normals,
+    /// parameters, triangles and the sample grid) would exceed it. For
+    /// [`tessellate_adaptive_patches`] it bounds the whole mesh.
+    pub memory_budget: usize,
     /// For [`tessellate_adaptive_patches`]: vertices closer than this are merged; `None`
     /// means `1e-9` times the largest coordinate magnitude of the patches' corners (at
     /// least `1e-12`).
@@ -549,7 +626,8 @@ pub struct AdaptiveOptions<S> {
 }
 
 impl<S: Real> AdaptiveOptions<S> {
-    /// `tolerance` with `max_depth = 12` and the default weld tolerance.
+    /// `tolerance` with `max_depth = 12`, the default weld tolerance and
+    /// [`DEFAULT_MEMORY_BUDGET`].
     ///
     /// ```
     /// use krpa_patch::AdaptiveOptions;
@@ -560,6 +638,7 @@ impl<S: Real> AdaptiveOptions<S> {
             tolerance,
             max_depth: 12,
             weld_tolerance: None,
+            memory_budget: DEFAULT_MEMORY_BUDGET,
         }
     }
 
@@ -678,7 +757,9 @@ fn subdivide_edge<P: Euclidean>(
 ///
 /// # Errors
 /// [`PatchError::InvalidArgument`] for a tolerance that is not finite and positive, a
-/// `max_depth` outside `1..=24`, or more vertices than 32-bit indices hold.
+/// `max_depth` outside `1..=24`, or more vertices than 32-bit indices hold;
+/// [`PatchError::MemoryBudget`] when refining the grid further would exceed
+/// `options.memory_budget`.
 ///
 /// ```
 /// use krpa_patch::{AdaptiveOptions, Sphere, tessellate_adaptive};
@@ -704,7 +785,7 @@ where
             options.max_depth,
         )
     });
-    tessellate_with_edges(surface, &edges, options)
+    tessellate_with_edges(surface, &edges, options, options.memory_budget)
 }
 
 /// Refines the sorted normalised grid lines `lines` by inserting the midpoints flagged.
@@ -729,10 +810,13 @@ fn merge_sorted<S: Real>(lists: &[&[S]]) -> Vec<S> {
     all
 }
 
+/// The interior grid and strips of one patch whose edge parameters are `edges`, within
+/// `budget` bytes.
 fn tessellate_with_edges<S>(
     surface: &S,
     edges: &[Vec<<S::Point as Linear>::Scalar>; 4],
     options: &AdaptiveOptions<<S::Point as Linear>::Scalar>,
+    budget: usize,
 ) -> Result<SurfaceTessellation<S::Point>, PatchError>
 where
     S: ParametricSurface + ?Sized,
@@ -743,13 +827,23 @@ where
     let tol = options.tolerance;
     let half = Sc::<S>::from_f64(0.5);
     let quarter = Sc::<S>::from_f64(0.25);
-    let max_lines = (1usize << options.max_depth) + 1;
+    // Every line is dyadic, so a cell is as wide as 2^-k for its depth k; a cell of width
+    // 2^-max_depth is at the bound and is not split again (exact in f32 for depth <= 24).
+    let finest = Sc::<S>::from_f64((-f64::from(options.max_depth)).exp2());
     let eval = |s: Sc<S>, t: Sc<S>| surface.point(du.denormalize(s), dv.denormalize(t));
+    let edge_vertices: usize = edges.iter().map(|e| e.len()).sum();
+    let estimate = |nu: usize, nv: usize| nu.saturating_mul(nv).saturating_add(edge_vertices);
 
     // Interior grid lines, seeded with the opposite edges' parameters and the midpoint.
     let mid = [half];
     let mut us = merge_sorted(&[&edges[0], &edges[2], &mid]);
     let mut vs = merge_sorted(&[&edges[1], &edges[3], &mid]);
+    check_budget::<S::Point>(
+        "adaptive tessellation",
+        estimate(us.len(), vs.len()),
+        1,
+        budget,
+    )?;
     loop {
         let grid: Vec<Vec<S::Point>> = us
             .iter()
@@ -793,19 +887,29 @@ where
                 }
             }
         }
-        let grow_u = split_u.iter().any(|&x| x) && us.len() * 2 <= 2 * max_lines;
-        let grow_v = split_v.iter().any(|&x| x) && vs.len() * 2 <= 2 * max_lines;
-        if !grow_u && !grow_v {
+        // Cells at the depth bound stay as they are.
+        for (i, s) in split_u.iter_mut().enumerate() {
+            *s = *s && us[i + 1] - us[i] > finest;
+        }
+        for (j, s) in split_v.iter_mut().enumerate() {
+            *s = *s && vs[j + 1] - vs[j] > finest;
+        }
+        let new_u = split_u.iter().filter(|&&x| x).count();
+        let new_v = split_v.iter().filter(|&&x| x).count();
+        if new_u == 0 && new_v == 0 {
             break;
         }
-        if grow_u {
+        check_budget::<S::Point>(
+            "adaptive tessellation",
+            estimate(us.len() + new_u, vs.len() + new_v),
+            1,
+            budget,
+        )?;
+        if new_u > 0 {
             us = insert_midpoints(&us, &split_u);
         }
-        if grow_v {
+        if new_v > 0 {
             vs = insert_midpoints(&vs, &split_v);
-        }
-        if us.len() > max_lines && vs.len() > max_lines {
-            break;
         }
     }
 
@@ -1025,7 +1129,13 @@ where
             };
             *slot = params;
         }
-        let part = tessellate_with_edges(patch, &edges, options)?;
+        let used = estimate_bytes::<S::Point>(out.vertex_count(), 0);
+        let part = tessellate_with_edges(
+            patch,
+            &edges,
+            options,
+            options.memory_budget.saturating_sub(used),
+        )?;
         out.append(&part)?;
     }
     out.weld(weld)?;

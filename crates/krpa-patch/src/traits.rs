@@ -4,7 +4,8 @@ use krpa_core::{Interval, Linear};
 
 /// A parametric surface `S: [u0, u1] x [v0, v1] -> P`.
 ///
-/// Evaluation clamps `(u, v)` into [`domain`](ParametricSurface::domain). Tessellation,
+/// Evaluation clamps `(u, v)` into [`domain`](ParametricSurface::domain); a NaN parameter
+/// gives NaN (the evaluators are infallible, so NaN in means NaN out). Tessellation,
 /// differential geometry and continuity checks are written against this trait, so they serve
 /// every surface type.
 ///

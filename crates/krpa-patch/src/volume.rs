@@ -374,9 +374,9 @@ impl<P: Linear> ParametricVolume for BezierVolume<P> {
 
     fn derivatives_into(&self, u: P::Scalar, v: P::Scalar, w: P::Scalar, d: usize, out: &mut [P]) {
         let unit = Interval::<P::Scalar>::unit();
-        let tu = bernstein_ders(self.dims[0] - 1, unit.clamp(u), d);
-        let tv = bernstein_ders(self.dims[1] - 1, unit.clamp(v), d);
-        let tw = bernstein_ders(self.dims[2] - 1, unit.clamp(w), d);
+        let tu = bernstein_ders(self.dims[0] - 1, crate::clamp_nan(&unit, u), d);
+        let tv = bernstein_ders(self.dims[1] - 1, crate::clamp_nan(&unit, v), d);
+        let tw = bernstein_ders(self.dims[2] - 1, crate::clamp_nan(&unit, w), d);
         contract(&self.points, self.dims, [&tu, &tv, &tw], [0; 3], d, out);
     }
 }

@@ -159,7 +159,9 @@ fn constructors_reject_bad_input_with_named_errors() {
 #[test]
 fn parameters_are_clamped_into_the_domain() {
     let vol = BezierVolume::new((0..8).map(f64::from).collect(), [2, 2, 2]).unwrap();
-    assert_eq!(vol.point(-1.0, 2.0, f64::NAN), vol.point(0.0, 1.0, 0.0));
+    assert_eq!(vol.point(-1.0, 2.0, 0.0), vol.point(0.0, 1.0, 0.0));
+    // NaN in, NaN out (the convention of every infallible evaluator).
+    assert!(vol.point(0.5, 0.5, f64::NAN).is_nan());
 }
 
 fn knots(n: usize, p: usize, interior: &[f64]) -> KnotVector<f64> {

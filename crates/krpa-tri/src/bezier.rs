@@ -92,11 +92,14 @@ impl<P: Linear> BezierTriangle<P> {
     ///
     /// # Errors
     /// [`TriError::InvalidDegree`] for degree 0; [`TriError::CountMismatch`] when the number
-    /// of points is not `triangle_count(degree)`.
+    /// of points is not `triangle_count(degree)` (which saturates, so a huge degree is a
+    /// mismatch, not a wrapped count); [`TriError::NotFinite`] naming the first control
+    /// point with a NaN or infinite coordinate.
     ///
     /// ```
     /// use krpa_tri::{BezierTriangle, TriError};
     /// assert!(BezierTriangle::new(2, vec![0.0_f64; 6]).is_ok());
+    /// assert!(matches!(BezierTriangle::new(1, vec![0.0_f64, f64::NAN, 1.0]), Err(TriError::NotFinite { index: 1, .. })));
     /// assert!(matches!(BezierTriangle::new(2, vec![0.0_f64; 5]), Err(TriError::CountMismatch { .. })));
     /// assert!(matches!(BezierTriangle::new(0, vec![0.0_f64]), Err(TriError::InvalidDegree { degree: 0 })));
     /// ```
@@ -112,13 +115,21 @@ impl<P: Linear> BezierTriangle<P> {
                 got: points.len(),
             });
         }
+        // `p - p` is zero exactly when every component of `p` is finite.
+        if let Some(index) = points.iter().position(|p| p.sub(*p) != P::zero()) {
+            return Err(TriError::NotFinite {
+                what: "control point",
+                index,
+            });
+        }
         Ok(Self { degree, points })
     }
 
     /// The Bezier triangle whose control point `b_{ijk}` is `f(i, j, k)`.
     ///
     /// # Errors
-    /// [`TriError::InvalidDegree`] for degree 0.
+    /// [`TriError::InvalidDegree`] for degree 0; [`TriError::DegreeTooHigh`] when the
+    /// control points cannot be allocated.
     ///
     /// ```
     /// use krpa_tri::BezierTriangle;
@@ -134,7 +145,10 @@ impl<P: Linear> BezierTriangle<P> {
         if degree == 0 {
             return Err(TriError::InvalidDegree { degree });
         }
-        let mut points = Vec::with_capacity(triangle_count(degree));
+        let mut points = Vec::new();
+        points
+            .try_reserve_exact(triangle_count(degree))
+            .map_err(|_| TriError::DegreeTooHigh { degree })?;
         for r in 0..=degree {
             for k in 0..=r {
                 points.push(f(degree - r, r - k, k));
@@ -578,7 +592,8 @@ impl<P: Linear> BezierTriangle<P> {
     ///
     /// # Errors
     /// [`TriError::BadEdge`] for `e >= 3`; [`TriError::DegreeMismatch`] when the curve's degree
-    /// exceeds the triangle's (elevate the triangle first).
+    /// exceeds the triangle's (elevate the triangle first); [`TriError::Curve`] when the
+    /// curve's elevation fails (a degree above [`krpa_basis::MAX_ELEVATED_DEGREE`]).
     ///
     /// ```
     /// use krpa_curve::BezierCurve;
@@ -597,7 +612,7 @@ impl<P: Linear> BezierTriangle<P> {
             return Err(TriError::DegreeMismatch { left: n, right: cd });
         }
         let c = if cd < n {
-            curve.elevated(n - cd)
+            curve.elevated(n - cd)?
         } else {
             curve.clone()
         };

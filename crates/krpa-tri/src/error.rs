@@ -12,6 +12,13 @@ pub enum TriError {
         /// The degree asked for.
         degree: usize,
     },
+    /// A degree so high that its `(n + 1)(n + 2) / 2` control points overflow or cannot be
+    /// allocated.
+    #[error("degree {degree} is too high: its control points cannot be counted or allocated")]
+    DegreeTooHigh {
+        /// The degree asked for.
+        degree: usize,
+    },
     /// A slice has the wrong length.
     #[error("{what}: expected {expected}, got {got}")]
     CountMismatch {
