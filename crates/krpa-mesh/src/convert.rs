@@ -1,7 +1,7 @@
 //! Conversion between [`ObjData`] polygon soups and [`SurfaceMesh`].
 
 use crate::error::MeshError;
-use crate::mesh::{BuildOptions, BuildReport, FaceId, SurfaceMesh, VertexId, build};
+use crate::mesh::{BuildOptions, BuildReport, EdgeId, FaceId, SurfaceMesh, VertexId, build};
 use crate::obj::ObjData;
 use crate::tags::{EdgeCrease, SubdivTags};
 
@@ -43,15 +43,45 @@ impl SurfaceMesh {
             options,
         )?;
         let nv = data.positions.len();
+        // The copies of each split vertex, as CSR lists indexed by the original vertex.
+        let mut copy_offs = vec![0u32; nv + 1];
+        for (_, o) in &report.split_vertices {
+            copy_offs[o.idx() + 1] += 1;
+        }
+        for i in 0..nv {
+            copy_offs[i + 1] += copy_offs[i];
+        }
+        let mut fill = copy_offs.clone();
+        let mut copy_list = vec![0u32; report.split_vertices.len()];
+        for (n, o) in &report.split_vertices {
+            copy_list[fill[o.idx()] as usize] = n.0;
+            fill[o.idx()] += 1;
+        }
+        drop(fill);
         let copies = |v: u32| {
-            std::iter::once(v).chain(
-                report
-                    .split_vertices
-                    .iter()
-                    .filter(move |(_, o)| o.0 == v)
-                    .map(|(n, _)| n.0),
-            )
+            let (a, b) = (copy_offs[v as usize], copy_offs[v as usize + 1]);
+            std::iter::once(v).chain(copy_list[a as usize..b as usize].iter().copied())
         };
+        // Edges by the original vertices of their ends, found in edge id order: a crease tag
+        // names the first edge between any copies of its two vertices. A hash map keeps
+        // the tags linear however high the valence.
+        let original = |v: VertexId| -> u32 {
+            if v.idx() < nv {
+                v.0
+            } else {
+                report.split_vertices[v.idx() - nv].1.0
+            }
+        };
+        let mut edge_of: std::collections::HashMap<(u32, u32), EdgeId> =
+            std::collections::HashMap::new();
+        if !data.tags.creases.is_empty() {
+            edge_of.reserve(m.edge_count());
+            for e in m.edges() {
+                let (a, b) = m.edge_vertices(e);
+                let (a, b) = (original(a), original(b));
+                edge_of.entry((a.min(b), a.max(b))).or_insert(e);
+            }
+        }
         for c in &data.tags.creases {
             for v in [c.v0, c.v1] {
                 if v as usize >= nv {
@@ -62,16 +92,10 @@ impl SurfaceMesh {
                     });
                 }
             }
-            let mut found = None;
-            'outer: for a in copies(c.v0) {
-                for b in copies(c.v1) {
-                    if let Some(e) = m.find_edge(VertexId(a), VertexId(b)) {
-                        found = Some(e);
-                        break 'outer;
-                    }
-                }
-            }
-            let e = found.ok_or(MeshError::TagEdgeNotFound { v0: c.v0, v1: c.v1 })?;
+            let e = edge_of
+                .get(&(c.v0.min(c.v1), c.v0.max(c.v1)))
+                .copied()
+                .ok_or(MeshError::TagEdgeNotFound { v0: c.v0, v1: c.v1 })?;
             m.set_edge_sharpness(e, c.sharpness)?;
         }
         for &(v, s) in &data.tags.corners {

@@ -865,67 +865,87 @@ pub(crate) fn build(
         }
         nf
     };
-    // Bucket corners by the smaller vertex of their edge.
-    let mut offs = vec![0u32; nv + 1];
-    for c in 0..nc {
-        let (a, b) = (fv[c], fv[cnext[c] as usize]);
-        offs[a.min(b) as usize + 1] += 1;
-    }
-    for i in 0..nv {
-        offs[i + 1] += offs[i];
-    }
-    let mut fill = offs.clone();
-    let mut bucket = vec![0u32; nc];
-    for c in 0..nc {
-        let (a, b) = (fv[c], fv[cnext[c] as usize]);
-        let lo = a.min(b) as usize;
-        bucket[fill[lo] as usize] = c as u32;
-        fill[lo] += 1;
-    }
-    drop(fill);
-    let mut partner = vec![NONE; nc];
-    for lo in 0..nv {
-        let bk = &bucket[offs[lo] as usize..offs[lo + 1] as usize];
-        for (i, &ci) in bk.iter().enumerate() {
-            let ci = ci as usize;
-            if partner[ci] != NONE {
-                continue;
-            }
-            let (ai, bi) = (fv[ci], fv[cnext[ci] as usize]);
-            let hi = ai.max(bi);
-            let same = |c: &&u32| {
-                let c = **c as usize;
-                fv[c].max(fv[cnext[c] as usize]) == hi
-            };
-            let count = 1 + bk[i + 1..].iter().filter(same).count();
-            if count > 2 {
-                return Err(MeshError::NonManifoldEdge {
-                    v0: ai.min(bi),
-                    v1: hi,
-                    face_count: count,
-                });
-            }
-            let found = bk[i + 1..].iter().find(same).map(|&c| c as usize);
-            if let Some(cj) = found
-                && fv[cj] == ai
-            {
-                return Err(MeshError::InconsistentOrientation {
-                    face0: face_of(ci),
-                    face1: face_of(cj),
-                    v0: ai,
-                    v1: bi,
-                });
-            }
-            if let Some(cj) = found {
-                partner[ci] = cj as u32;
-                partner[cj] = ci as u32;
-            } else {
-                partner[ci] = ci as u32; // boundary marker: its own partner
-            }
+    // Sort the corners by the key (smaller, larger vertex) of their edge with two stable
+    // counting sorts (least significant key first), so that the corners of one edge are
+    // adjacent and in corner order: linear time however many edges meet at a vertex.
+    let lo_of = |c: usize| fv[c].min(fv[cnext[c] as usize]) as usize;
+    let hi_of = |c: usize| fv[c].max(fv[cnext[c] as usize]) as usize;
+    let counting_sort = |input: &[u32], key: &dyn Fn(usize) -> usize| -> Vec<u32> {
+        let mut offs = vec![0u32; nv + 1];
+        for &c in input {
+            offs[key(c as usize) + 1] += 1;
         }
+        for i in 0..nv {
+            offs[i + 1] += offs[i];
+        }
+        let mut out = vec![0u32; input.len()];
+        for &c in input {
+            let k = key(c as usize);
+            out[offs[k] as usize] = c;
+            offs[k] += 1;
+        }
+        out
+    };
+    let all: Vec<u32> = (0..nc as u32).collect();
+    let by_hi = counting_sort(&all, &hi_of);
+    drop(all);
+    let sorted = counting_sort(&by_hi, &lo_of);
+    drop(by_hi);
+    // Runs of equal keys are the edges. The first error reported is the one the corner
+    // order within the smallest vertex meets first: of the bad runs with the smallest `lo`,
+    // the one whose first corner comes first.
+    let mut partner = vec![NONE; nc];
+    let mut bad: Option<(usize, usize, MeshError)> = None; // (lo, first corner, error)
+    let mut r = 0usize;
+    while r < nc {
+        let c0 = sorted[r] as usize;
+        let (lo, hi) = (lo_of(c0), hi_of(c0));
+        if let Some((blo, _, _)) = &bad
+            && *blo != lo
+        {
+            break;
+        }
+        let mut end = r + 1;
+        while end < nc && lo_of(sorted[end] as usize) == lo && hi_of(sorted[end] as usize) == hi {
+            end += 1;
+        }
+        let count = end - r;
+        let error = if count > 2 {
+            Some(MeshError::NonManifoldEdge {
+                v0: lo as u32,
+                v1: hi as u32,
+                face_count: count,
+            })
+        } else if count == 2 && fv[sorted[r + 1] as usize] == fv[c0] {
+            let cj = sorted[r + 1] as usize;
+            Some(MeshError::InconsistentOrientation {
+                face0: face_of(c0),
+                face1: face_of(cj),
+                v0: fv[c0],
+                v1: fv[cnext[c0] as usize],
+            })
+        } else {
+            None
+        };
+        match error {
+            Some(e) => {
+                if bad.as_ref().is_none_or(|(_, first, _)| c0 < *first) {
+                    bad = Some((lo, c0, e));
+                }
+            }
+            None if count == 2 => {
+                let cj = sorted[r + 1] as usize;
+                partner[c0] = cj as u32;
+                partner[cj] = c0 as u32;
+            }
+            None => partner[c0] = c0 as u32, // boundary marker: its own partner
+        }
+        r = end;
     }
-    drop(bucket);
-    drop(offs);
+    if let Some((_, _, e)) = bad {
+        return Err(e);
+    }
+    drop(sorted);
     // Assign edges in order of first appearance.
     let mut he_of_corner = vec![NONE; nc];
     let mut n_edges = 0u32;
