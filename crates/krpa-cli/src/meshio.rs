@@ -1,10 +1,12 @@
-//! Mesh files by extension, and atomic output.
+//! Mesh files by extension, read under the memory budget and written atomically.
 
 use std::path::Path;
 
 use krpa_mesh::MeshError;
-use krpa_mesh::formats::{parse_off, parse_ply, write_off, write_ply};
-use krpa_mesh::obj::{ObjData, parse_obj_bytes, write_obj};
+use krpa_mesh::formats::{
+    PlyEncoding, parse_off, read_ply_limited, write_off_file, write_ply_file,
+};
+use krpa_mesh::obj::{ObjData, parse_obj_bytes, write_obj_file};
 
 use crate::CliError;
 
@@ -52,16 +54,24 @@ pub fn bad(e: MeshError) -> CliError {
     CliError::BadInput(e.to_string())
 }
 
-/// Reads a mesh file of any supported format.
+/// The memory that reading an input may take: the subdivision budget.
+const READ_BUDGET: u64 = krpa_subdiv::DEFAULT_MEMORY_BUDGET as u64;
+
+/// Reads a mesh file of any supported format: a regular file or a pipe, never a device;
+/// what reading holds (the text of OBJ and OFF files, about 3 bytes of soup per byte of
+/// text; the streamed PLY soup) must fit the memory budget.
 pub fn read_mesh(path: &Path) -> Result<(ObjData, Format), CliError> {
     let format = Format::of(path)?;
-    let bytes =
-        std::fs::read(path).map_err(|e| CliError::BadInput(format!("{}: {e}", path.display())))?;
     let name = path.display().to_string();
     let data = match format {
-        Format::Obj => parse_obj_bytes(&bytes, &name),
-        Format::Off => parse_off(&bytes, &name),
-        Format::Ply => parse_ply(&bytes, &name),
+        Format::Obj | Format::Off => {
+            let bytes = krpa_mesh::read_file_limited(path, READ_BUDGET / 4).map_err(bad)?;
+            match format {
+                Format::Obj => parse_obj_bytes(&bytes, &name),
+                _ => parse_off(&bytes, &name),
+            }
+        }
+        Format::Ply => read_ply_limited(path, READ_BUDGET),
     }
     .map_err(bad)?;
     Ok((data, format))
@@ -69,19 +79,24 @@ pub fn read_mesh(path: &Path) -> Result<(ObjData, Format), CliError> {
 
 /// Writes `bytes` to `path` through a temporary file; failure is bad input (the path).
 pub fn write_file(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
-    krpa_render::write_atomically(path, bytes)
-        .map_err(|e| CliError::BadInput(format!("cannot write {}: {e}", path.display())))
+    krpa_mesh::write_atomically(path, |w| w.write_all(bytes))
+        .map_err(|e| CliError::BadInput(format!("cannot write {e}")))
 }
 
-/// Encodes a mesh in the format of `path` and writes it atomically.
+/// Streams a mesh in the format of `path` into its temporary file and renames it into
+/// place. PLY is ASCII for small meshes and binary little-endian for large ones
+/// ([`PlyEncoding::for_data`]).
 pub fn write_mesh(path: &Path, data: &ObjData) -> Result<(), CliError> {
     let format = Format::of(path)?;
-    let mut buf = Vec::new();
     match format {
-        Format::Obj => write_obj(&mut buf, data),
-        Format::Off => write_off(&mut buf, data),
-        Format::Ply => write_ply(&mut buf, data, false),
+        Format::Obj => write_obj_file(path, data),
+        Format::Off => write_off_file(path, data),
+        Format::Ply => write_ply_file(path, data, PlyEncoding::for_data(data)),
     }
-    .map_err(|e| CliError::Internal(format!("cannot encode {}: {e}", path.display())))?;
-    write_file(path, &buf)
+    .map_err(|e| match e {
+        e @ (MeshError::Io { .. } | MeshError::Unwritable { .. }) => {
+            CliError::BadInput(format!("cannot write {e}"))
+        }
+        e => CliError::Internal(format!("cannot encode {}: {e}", path.display())),
+    })
 }

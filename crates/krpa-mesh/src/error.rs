@@ -62,11 +62,6 @@ pub enum FileErrorKind {
         /// What was being read.
         what: &'static str,
     },
-    /// An error reported by the PLY parser.
-    Ply {
-        /// Its message.
-        message: String,
-    },
 }
 
 impl fmt::Display for FileErrorKind {
@@ -88,7 +83,6 @@ impl fmt::Display for FileErrorKind {
                 write!(f, "{what} count {count} is larger than the file can hold")
             }
             Self::Truncated { what } => write!(f, "file ends while reading {what}"),
-            Self::Ply { message } => write!(f, "PLY: {message}"),
         }
     }
 }
@@ -105,6 +99,17 @@ pub enum MeshError {
         file: String,
         /// 1-based line number, 0 if not applicable.
         line: usize,
+        /// What is wrong.
+        kind: FileErrorKind,
+    },
+    /// A binary file could not be parsed: file name, byte offset of the value being read,
+    /// and the reason.
+    #[error("{file}: byte {offset}: {kind}")]
+    FileAtByte {
+        /// File name, or `<string>` for in-memory input.
+        file: String,
+        /// 0-based byte offset from the start of the file.
+        offset: u64,
         /// What is wrong.
         kind: FileErrorKind,
     },
@@ -239,6 +244,34 @@ pub enum MeshError {
     AttributeExists {
         /// Its name.
         name: String,
+    },
+    /// A file is larger than the limit its reader was given (the memory budget).
+    #[error("{path}: {size} bytes or more, over the limit of {limit} bytes")]
+    TooLarge {
+        /// The file.
+        path: String,
+        /// Its size (for a pipe: the bytes read when the limit was passed).
+        size: u64,
+        /// The limit.
+        limit: u64,
+    },
+    /// An input that is not a regular file or a pipe (a directory, a device such as
+    /// `/dev/zero`, a socket).
+    #[error("{path}: {kind}")]
+    NotAFile {
+        /// The path.
+        path: String,
+        /// What it is.
+        kind: &'static str,
+    },
+    /// Data that the format cannot represent, so that it would not read back (for example
+    /// an OBJ tag string holding whitespace or `#`).
+    #[error("cannot write {what}: {reason}")]
+    Unwritable {
+        /// What was being written.
+        what: String,
+        /// Why it cannot be.
+        reason: String,
     },
     /// `validate()` found a broken invariant.
     #[error("invalid mesh: {0}")]

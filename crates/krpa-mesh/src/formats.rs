@@ -4,23 +4,24 @@
 //! * OFF: Geomview's Object File Format (`OFF`, counts `V F E`, then `x y z` lines, then
 //!   `n i0 .. i(n-1)` lines with 0-based indices; `#` comments; trailing colour values on
 //!   face lines are ignored). Reference: the Geomview manual, section "OFF Files".
-//! * PLY: Turk's Polygon File Format, ASCII and binary, through the maintained `ply-rs-bw`
-//!   crate; `vertex` elements with `x y z` (float or double) and `face` elements with a
-//!   `vertex_indices` (or `vertex_index`) list.
+//! * PLY: Turk's Polygon File Format, ASCII and binary in either byte order, with normals,
+//!   texture coordinates and colours, by a streaming reader and writer of this crate (see
+//!   [`parse_ply`] and the PLY section below).
 //!
-//! Header counts are checked against the file size before anything is allocated.
+//! Header counts are checked against the file size before anything is allocated; the
+//! `*_limited` readers also take a size limit (the memory budget of the caller).
 
 use std::io::Write;
 use std::path::Path;
 
-use ply_rs_bw::parser::Parser;
-use ply_rs_bw::ply::{
-    Addable, DefaultElement, ElementDef, Encoding, Ply, Property, PropertyDef, PropertyType,
-    ScalarType,
-};
-
 use crate::error::{FileErrorKind, MeshError};
+use crate::io_util::{Precision, TextOut};
 use crate::obj::{ObjData, WriteError};
+
+pub use crate::ply::{
+    PLY_ASCII_MAX_ELEMENTS, PlyEncoding, parse_ply, ply_drops, read_ply, read_ply_from,
+    read_ply_limited, write_ply, write_ply_file,
+};
 
 /// Parses OFF bytes; `file` names the source in errors.
 ///
@@ -203,33 +204,57 @@ pub fn parse_off(bytes: &[u8], file: &str) -> Result<ObjData, MeshError> {
 /// # Errors
 /// See [`parse_off`].
 pub fn read_off(path: impl AsRef<Path>) -> Result<ObjData, MeshError> {
+    read_off_limited(path, u64::MAX)
+}
+
+/// Reads an OFF file (or a pipe) of at most `max_bytes` bytes; see
+/// [`read_file_limited`](crate::read_file_limited).
+///
+/// # Errors
+/// As [`parse_off`], plus [`MeshError::TooLarge`], [`MeshError::NotAFile`] and
+/// [`MeshError::Io`].
+///
+/// ```
+/// let e = krpa_mesh::formats::read_off_limited("/dev/zero", 1 << 20).unwrap_err();
+/// assert!(matches!(e, krpa_mesh::MeshError::NotAFile { .. }));
+/// ```
+pub fn read_off_limited(path: impl AsRef<Path>, max_bytes: u64) -> Result<ObjData, MeshError> {
     let path = path.as_ref();
-    let bytes = std::fs::read(path).map_err(|e| MeshError::io(path, &e))?;
+    let bytes = crate::io_util::read_file_limited(path, max_bytes)?;
     parse_off(&bytes, &path.display().to_string())
 }
 
 fn write_off_inner(w: impl Write, d: &ObjData) -> Result<(), WriteError> {
-    let mut w = std::io::BufWriter::new(w);
-    writeln!(w, "OFF\n{} {} 0", d.positions.len(), d.face_sizes.len())?;
+    let total: usize = d.face_sizes.iter().map(|&n| n as usize).sum();
+    if total != d.face_vertices.len() {
+        return Err(WriteError::Mesh(MeshError::FaceSizeMismatch {
+            expected: total,
+            found: d.face_vertices.len(),
+        }));
+    }
+    let mut o = TextOut::new(w, Precision::Shortest);
+    o.bytes(b"OFF\n")?;
+    o.uint(d.positions.len() as u64)?;
+    o.bytes(b" ")?;
+    o.uint(d.face_sizes.len() as u64)?;
+    o.bytes(b" 0")?;
+    o.newline()?;
     for p in &d.positions {
-        writeln!(w, "{} {} {}", p[0], p[1], p[2])?;
+        o.float(p[0])?;
+        o.floats(&p[1..])?;
+        o.newline()?;
     }
     let mut c = 0usize;
     for &n in &d.face_sizes {
-        write!(w, "{n}")?;
-        for k in c..c + n as usize {
-            let v = d.face_vertices.get(k).copied().ok_or(WriteError::Mesh(
-                MeshError::FaceSizeMismatch {
-                    expected: c + n as usize,
-                    found: d.face_vertices.len(),
-                },
-            ))?;
-            write!(w, " {v}")?;
+        o.uint(u64::from(n))?;
+        for &v in &d.face_vertices[c..c + n as usize] {
+            o.bytes(b" ")?;
+            o.uint(u64::from(v))?;
         }
-        writeln!(w)?;
+        o.newline()?;
         c += n as usize;
     }
-    w.flush()?;
+    o.finish()?;
     Ok(())
 }
 
@@ -257,243 +282,5 @@ pub fn write_off(w: impl Write, d: &ObjData) -> Result<(), MeshError> {
 /// # Errors
 /// As [`write_off`].
 pub fn write_off_file(path: impl AsRef<Path>, d: &ObjData) -> Result<(), MeshError> {
-    crate::io_util::write_atomically(path.as_ref(), |w| write_off_inner(w, d))
-}
-
-fn ply_err(file: &str, e: impl std::fmt::Display) -> MeshError {
-    MeshError::file(
-        file,
-        0,
-        FileErrorKind::Ply {
-            message: e.to_string(),
-        },
-    )
-}
-
-/// Parses PLY bytes (ASCII or binary).
-///
-/// # Errors
-/// [`MeshError::File`] with [`FileErrorKind::Ply`] for anything the PLY parser rejects,
-/// [`FileErrorKind::CountTooLarge`] for header counts the file cannot hold,
-/// [`FileErrorKind::BadHeader`] when `x y z` or the face index list is missing,
-/// [`FileErrorKind::NonFinite`], [`FileErrorKind::IndexOutOfRange`],
-/// [`FileErrorKind::FaceTooSmall`], [`FileErrorKind::Empty`].
-///
-/// ```
-/// let text = b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
-/// let d = krpa_mesh::formats::parse_ply(text, "t.ply")?;
-/// assert_eq!(d.face_sizes, vec![3]);
-/// # Ok::<(), krpa_mesh::MeshError>(())
-/// ```
-pub fn parse_ply(bytes: &[u8], file: &str) -> Result<ObjData, MeshError> {
-    let parser = Parser::<DefaultElement>::new();
-    let header = parser
-        .read_ply_header(&mut std::io::Cursor::new(bytes))
-        .map_err(|e| ply_err(file, e))?;
-    // Every element takes at least one byte per property in any encoding.
-    for (name, el) in &header.elements {
-        let per = el.properties.len().max(1) as u64;
-        if (el.count as u64).saturating_mul(per) > bytes.len() as u64 {
-            return Err(MeshError::file(
-                file,
-                0,
-                FileErrorKind::CountTooLarge {
-                    what: if name == "vertex" {
-                        "vertex"
-                    } else if name == "face" {
-                        "face"
-                    } else {
-                        "element"
-                    },
-                    count: el.count as u64,
-                },
-            ));
-        }
-    }
-    let ply = parser
-        .read_ply(&mut std::io::Cursor::new(bytes))
-        .map_err(|e| ply_err(file, e))?;
-    let bad = |reason: &str| {
-        MeshError::file(
-            file,
-            0,
-            FileErrorKind::BadHeader {
-                reason: reason.into(),
-            },
-        )
-    };
-    let mut d = ObjData::default();
-    let scalar = |p: Option<&Property>| -> Option<f64> {
-        Some(match p? {
-            Property::Float(x) => f64::from(*x),
-            Property::Double(x) => *x,
-            Property::Char(x) => f64::from(*x),
-            Property::UChar(x) => f64::from(*x),
-            Property::Short(x) => f64::from(*x),
-            Property::UShort(x) => f64::from(*x),
-            Property::Int(x) => f64::from(*x),
-            Property::UInt(x) => f64::from(*x),
-            _ => return None,
-        })
-    };
-    if let Some(vs) = ply.payload.get("vertex") {
-        for v in vs {
-            let mut p = [0.0; 3];
-            for (k, name) in ["x", "y", "z"].iter().enumerate() {
-                p[k] = scalar(v.get(*name)).ok_or_else(|| bad("vertex needs scalar x, y, z"))?;
-                if !p[k].is_finite() {
-                    return Err(MeshError::file(
-                        file,
-                        0,
-                        FileErrorKind::NonFinite {
-                            token: p[k].to_string(),
-                        },
-                    ));
-                }
-            }
-            d.positions.push(p);
-        }
-    }
-    let nv = d.positions.len();
-    if let Some(fs) = ply.payload.get("face") {
-        for f in fs {
-            let list = f
-                .get("vertex_indices")
-                .or_else(|| f.get("vertex_index"))
-                .ok_or_else(|| bad("face needs vertex_indices"))?;
-            let idx: Vec<i64> = match list {
-                Property::ListChar(v) => v.iter().map(|&x| i64::from(x)).collect(),
-                Property::ListUChar(v) => v.iter().map(|&x| i64::from(x)).collect(),
-                Property::ListShort(v) => v.iter().map(|&x| i64::from(x)).collect(),
-                Property::ListUShort(v) => v.iter().map(|&x| i64::from(x)).collect(),
-                Property::ListInt(v) => v.iter().map(|&x| i64::from(x)).collect(),
-                Property::ListUInt(v) => v.iter().map(|&x| i64::from(x)).collect(),
-                _ => return Err(bad("vertex_indices must be an integer list")),
-            };
-            if idx.len() < 3 {
-                return Err(MeshError::file(
-                    file,
-                    0,
-                    FileErrorKind::FaceTooSmall { size: idx.len() },
-                ));
-            }
-            for &i in &idx {
-                if i < 0 || i as usize >= nv {
-                    return Err(MeshError::file(
-                        file,
-                        0,
-                        FileErrorKind::IndexOutOfRange {
-                            index: i,
-                            count: nv,
-                        },
-                    ));
-                }
-                d.face_vertices.push(i as u32);
-            }
-            d.face_sizes.push(idx.len() as u32);
-        }
-    }
-    if d.positions.is_empty() && d.face_sizes.is_empty() {
-        return Err(MeshError::file(file, 0, FileErrorKind::Empty));
-    }
-    Ok(d)
-}
-
-/// Reads a PLY file.
-///
-/// # Errors
-/// As [`parse_ply`], plus [`MeshError::Io`].
-pub fn read_ply(path: impl AsRef<Path>) -> Result<ObjData, MeshError> {
-    let path = path.as_ref();
-    let bytes = std::fs::read(path).map_err(|e| MeshError::io(path, &e))?;
-    parse_ply(&bytes, &path.display().to_string())
-}
-
-fn write_ply_inner(mut w: impl Write, d: &ObjData, binary: bool) -> Result<(), WriteError> {
-    let mut ply = Ply::<DefaultElement>::new();
-    ply.header.encoding = if binary {
-        Encoding::BinaryLittleEndian
-    } else {
-        Encoding::Ascii
-    };
-    let mut ve = ElementDef::new("vertex".to_string());
-    for n in ["x", "y", "z"] {
-        ve.properties.add(PropertyDef::new(
-            n.to_string(),
-            PropertyType::Scalar(ScalarType::Double),
-        ));
-    }
-    ply.header.elements.add(ve);
-    let mut fe = ElementDef::new("face".to_string());
-    fe.properties.add(PropertyDef::new(
-        "vertex_indices".to_string(),
-        PropertyType::List(ScalarType::UInt, ScalarType::UInt),
-    ));
-    ply.header.elements.add(fe);
-    let verts = d
-        .positions
-        .iter()
-        .map(|p| {
-            let mut e = DefaultElement::new();
-            e.insert("x".to_string(), Property::Double(p[0]));
-            e.insert("y".to_string(), Property::Double(p[1]));
-            e.insert("z".to_string(), Property::Double(p[2]));
-            e
-        })
-        .collect();
-    let mut faces = Vec::with_capacity(d.face_sizes.len());
-    let mut c = 0usize;
-    for &n in &d.face_sizes {
-        let idx = d
-            .face_vertices
-            .get(c..c + n as usize)
-            .ok_or(WriteError::Mesh(MeshError::FaceSizeMismatch {
-                expected: c + n as usize,
-                found: d.face_vertices.len(),
-            }))?;
-        let mut e = DefaultElement::new();
-        e.insert(
-            "vertex_indices".to_string(),
-            Property::ListUInt(idx.to_vec()),
-        );
-        faces.push(e);
-        c += n as usize;
-    }
-    ply.payload.insert("vertex".to_string(), verts);
-    ply.payload.insert("face".to_string(), faces);
-    let writer = ply_rs_bw::writer::Writer::new();
-    writer
-        .write_ply(&mut w, &mut ply)
-        .map_err(|e| WriteError::Mesh(ply_err("<writer>", e)))?;
-    Ok(())
-}
-
-/// Writes positions (as doubles, exact) and faces as PLY, binary little-endian or ASCII.
-///
-/// # Errors
-/// [`MeshError::Io`] / [`FileErrorKind::Ply`] if writing fails,
-/// [`MeshError::FaceSizeMismatch`] for inconsistent face arrays.
-///
-/// ```
-/// let d = krpa_mesh::obj::parse_obj("v 0.1 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")?;
-/// for binary in [false, true] {
-///     let mut out = Vec::new();
-///     krpa_mesh::formats::write_ply(&mut out, &d, binary)?;
-///     assert!(krpa_mesh::formats::parse_ply(&out, "x")?.same_content(&d));
-/// }
-/// # Ok::<(), krpa_mesh::MeshError>(())
-/// ```
-pub fn write_ply(w: impl Write, d: &ObjData, binary: bool) -> Result<(), MeshError> {
-    write_ply_inner(w, d, binary).map_err(|e| match e {
-        WriteError::Io(e) => MeshError::io(Path::new("<writer>"), &e),
-        WriteError::Mesh(m) => m,
-    })
-}
-
-/// Writes PLY to `path` through a temporary sibling and a rename.
-///
-/// # Errors
-/// As [`write_ply`].
-pub fn write_ply_file(path: impl AsRef<Path>, d: &ObjData, binary: bool) -> Result<(), MeshError> {
-    crate::io_util::write_atomically(path.as_ref(), |w| write_ply_inner(w, d, binary))
+    crate::io_util::write_atomically_inner(path.as_ref(), |w| write_off_inner(w, d))
 }

@@ -6,7 +6,9 @@
 //!   ([`SurfaceMesh::from_polygons`]), navigation and circulators, typed [`Attributes`],
 //!   sharpness and hole tags, Euler operations with `can_*` checks, [`SurfaceMesh::compact`],
 //!   [`SurfaceMesh::validate`], and whole-mesh queries.
-//! * [`formats`]: OFF and PLY (ASCII and binary).
+//! * [`formats`]: OFF and PLY (ASCII and binary, streaming).
+//! * [`io_util`]: reading under a size limit, atomic writes (through symlinks, cleaned up
+//!   on signals), the float [`Precision`] of the text writers.
 //! * [`obj`]: Wavefront OBJ reading and writing with OpenSubdiv's subdivision tags, into a
 //!   plain polygon soup ([`obj::ObjData`]) that needs no half-edge structure.
 //! * [`tags`]: the subdivision tags (creases, corners, holes, boundary and crease rules).
@@ -26,16 +28,18 @@ mod attributes;
 mod convert;
 mod error;
 pub mod formats;
-mod io_util;
+pub mod io_util;
 mod mesh;
 pub mod obj;
 mod ops;
+mod ply;
 mod query;
 pub mod tags;
 
 pub use attributes::Attributes;
 pub use convert::{NORMAL_ATTRIBUTE, UV_ATTRIBUTE};
 pub use error::{FileErrorKind, MeshError};
+pub use io_util::{Precision, read_file_limited, remove_temporary_files, write_atomically};
 pub use mesh::{
     BuildOptions, BuildReport, EdgeId, FaceHalfedges, FaceId, HalfedgeId, SurfaceMesh, VertexId,
     VertexOutgoing,

@@ -16,9 +16,11 @@
 //!   kind in [`ObjData::notes`].
 //!
 //! The reader is the stable entry point for polygon soups: [`read_obj`] and [`parse_obj`]
-//! return an [`ObjData`] that needs no half-edge mesh. Writing prints every `f64` with Rust's
-//! shortest round-trip formatting (at most 17 significant digits), so positions read back
-//! bit for bit.
+//! return an [`ObjData`] that needs no half-edge mesh. Writing streams the text through a
+//! buffer (no whole-file string) and prints every `f64` with the shortest round-trip
+//! formatting (at most 17 significant digits, by the `zmij` crate; integers by `itoa`), so
+//! positions read back bit for bit; [`Precision::F32`] prints the shortest decimal of the
+//! nearest `f32` instead (at most 9 digits).
 //!
 //! ```
 //! let data = krpa_mesh::obj::parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nt corner 1/1/0 0 2.5\n")?;
@@ -33,6 +35,7 @@ use std::io::Write;
 use std::path::Path;
 
 use crate::error::{FileErrorKind, MeshError};
+use crate::io_util::{Precision, TextOut};
 use crate::tags::{
     CreaseMethod, EdgeCrease, InterpolateBoundary, RawTag, SubdivTags, TriangleSubdivision,
 };
@@ -50,6 +53,9 @@ pub struct ObjData {
     pub texcoords: Vec<[f64; 2]>,
     /// Normals (`vn`).
     pub normals: Vec<[f64; 3]>,
+    /// Per-vertex RGBA colours in [0, 1], one per position or none (PLY `red green blue
+    /// [alpha]`; OBJ holds none).
+    pub vertex_colors: Vec<[f32; 4]>,
     /// Number of corners of each face.
     pub face_sizes: Vec<u32>,
     /// 0-based position index of each face corner.
@@ -88,6 +94,7 @@ impl ObjData {
         self.positions == other.positions
             && self.texcoords == other.texcoords
             && self.normals == other.normals
+            && self.vertex_colors == other.vertex_colors
             && self.face_sizes == other.face_sizes
             && self.face_vertices == other.face_vertices
             && self.face_texcoords == other.face_texcoords
@@ -102,8 +109,23 @@ impl ObjData {
 /// [`MeshError::Io`] if the file cannot be read, [`MeshError::File`] (with file name, line
 /// and reason) if it is not a valid OBJ file; see [`parse_obj_named`].
 pub fn read_obj(path: impl AsRef<Path>) -> Result<ObjData, MeshError> {
+    read_obj_limited(path, u64::MAX)
+}
+
+/// Reads an OBJ file (or a pipe) of at most `max_bytes` bytes; see
+/// [`read_file_limited`](crate::read_file_limited). The soup read from OBJ text takes at most
+/// about three bytes per byte of text, so a memory budget `B` allows `B / 4` bytes of file.
+///
+/// # Errors
+/// As [`read_obj`], plus [`MeshError::TooLarge`] and [`MeshError::NotAFile`].
+///
+/// ```
+/// let e = krpa_mesh::obj::read_obj_limited("/dev/zero", 1 << 20).unwrap_err();
+/// assert!(matches!(e, krpa_mesh::MeshError::NotAFile { .. }));
+/// ```
+pub fn read_obj_limited(path: impl AsRef<Path>, max_bytes: u64) -> Result<ObjData, MeshError> {
     let path = path.as_ref();
-    let bytes = std::fs::read(path).map_err(|e| MeshError::io(path, &e))?;
+    let bytes = crate::io_util::read_file_limited(path, max_bytes)?;
     parse_obj_bytes(&bytes, &path.display().to_string())
 }
 
@@ -526,32 +548,55 @@ fn parse_tag<'t>(
     Ok(())
 }
 
-fn join<T: std::fmt::Display>(w: &mut impl Write, items: &[T]) -> std::io::Result<()> {
-    for x in items {
-        write!(w, " {x}")?;
-    }
-    Ok(())
-}
-
 /// Writes `data` as OBJ text: `v`, `vt`, `vn`, `f` (with `v/vt/vn` forms as present) and
-/// the tag lines, in that order. Floats use Rust's shortest round-trip formatting, so
-/// [`parse_obj`] of the output gives back the same numbers bit for bit.
+/// the tag lines, in that order. Floats use the shortest round-trip formatting
+/// ([`Precision::Shortest`]), so [`parse_obj`] of the output gives back the same numbers
+/// bit for bit; see [`write_obj_with`] for the other choice.
 ///
 /// # Errors
 /// [`MeshError::Io`] if the writer fails, [`MeshError::FaceSizeMismatch`] if the face
-/// arrays disagree.
+/// arrays disagree, [`MeshError::Unwritable`] for a tag name or string that OBJ cannot hold
+/// (empty, or with whitespace or `#`).
 ///
 /// ```
 /// let d = krpa_mesh::obj::parse_obj("v 0.1 0.2 0.30000000000000004\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")?;
 /// let mut out = Vec::new();
 /// krpa_mesh::obj::write_obj(&mut out, &d)?;
+/// assert!(std::str::from_utf8(&out).unwrap().starts_with("v 0.1 0.2 0.30000000000000004\nv 1 0 0\n"));
 /// let back = krpa_mesh::obj::parse_obj(std::str::from_utf8(&out).unwrap())?;
 /// assert!(back.same_content(&d));
 /// # Ok::<(), krpa_mesh::MeshError>(())
 /// ```
 pub fn write_obj(w: impl Write, data: &ObjData) -> Result<(), MeshError> {
+    write_obj_with(w, data, Precision::Shortest)
+}
+
+/// Writes `data` as OBJ text (as [`write_obj`]) with the float formatting `precision`.
+///
+/// # Errors
+/// As [`write_obj`].
+///
+/// ```
+/// use krpa_mesh::Precision;
+/// let d = krpa_mesh::obj::parse_obj("v 0.1 0.2 0.3\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")?;
+/// let (mut a, mut b) = (Vec::new(), Vec::new());
+/// krpa_mesh::obj::write_obj_with(&mut a, &d, Precision::Shortest)?;
+/// krpa_mesh::obj::write_obj_with(&mut b, &d, Precision::F32)?;
+/// // 0.1 is not an f32: the f32 choice prints the f32 nearest to it, shortest.
+/// assert_eq!(a, b);
+/// let d = krpa_mesh::obj::parse_obj("v 0.123456789012 0 0\n")?;
+/// let mut c = Vec::new();
+/// krpa_mesh::obj::write_obj_with(&mut c, &d, Precision::F32)?;
+/// assert_eq!(c, b"v 0.12345679 0 0\n");
+/// # Ok::<(), krpa_mesh::MeshError>(())
+/// ```
+pub fn write_obj_with(
+    w: impl Write,
+    data: &ObjData,
+    precision: Precision,
+) -> Result<(), MeshError> {
     let path = Path::new("<writer>");
-    write_obj_inner(w, data).map_err(|e| match e {
+    write_obj_inner(w, data, precision).map_err(|e| match e {
         WriteError::Io(e) => MeshError::io(path, &e),
         WriteError::Mesh(m) => m,
     })
@@ -568,7 +613,25 @@ impl From<std::io::Error> for WriteError {
     }
 }
 
-fn write_obj_inner(w: impl Write, d: &ObjData) -> Result<(), WriteError> {
+/// A tag name or string must be one non-empty token without `#`, or it reads back
+/// differently.
+fn check_token(tag: &str, what: &str, t: &str) -> Result<(), WriteError> {
+    let reason = if t.is_empty() {
+        "it is empty"
+    } else if t.contains(|c: char| c.is_ascii_whitespace()) {
+        "it holds whitespace"
+    } else if t.contains('#') {
+        "it holds `#`, which starts an OBJ comment"
+    } else {
+        return Ok(());
+    };
+    Err(WriteError::Mesh(MeshError::Unwritable {
+        what: format!("OBJ tag `{tag}` {what} `{t}`"),
+        reason: reason.to_string(),
+    }))
+}
+
+fn write_obj_inner(w: impl Write, d: &ObjData, precision: Precision) -> Result<(), WriteError> {
     let total: usize = d.face_sizes.iter().map(|&n| n as usize).sum();
     let check = |len: usize| {
         if len != total {
@@ -587,70 +650,131 @@ fn write_obj_inner(w: impl Write, d: &ObjData) -> Result<(), WriteError> {
     if let Some(t) = &d.face_normals {
         check(t.len())?;
     }
-    let mut w = std::io::BufWriter::with_capacity(1 << 16, w);
+    for r in &d.tags.other {
+        check_token(&r.name, "name", &r.name)?;
+        for s in &r.strings {
+            check_token(&r.name, "string", s)?;
+        }
+    }
+    let mut o = TextOut::new(w, precision);
     for p in &d.positions {
-        writeln!(w, "v {} {} {}", p[0], p[1], p[2])?;
+        o.bytes(b"v")?;
+        o.floats(p)?;
+        o.newline()?;
     }
     for t in &d.texcoords {
-        writeln!(w, "vt {} {}", t[0], t[1])?;
+        o.bytes(b"vt")?;
+        o.floats(t)?;
+        o.newline()?;
     }
     for n in &d.normals {
-        writeln!(w, "vn {} {} {}", n[0], n[1], n[2])?;
+        o.bytes(b"vn")?;
+        o.floats(n)?;
+        o.newline()?;
     }
     let mut c = 0usize;
     for &n in &d.face_sizes {
-        w.write_all(b"f")?;
+        o.bytes(b"f")?;
         for k in c..c + n as usize {
-            write!(w, " {}", d.face_vertices[k] + 1)?;
+            o.bytes(b" ")?;
+            o.uint(u64::from(d.face_vertices[k]) + 1)?;
             match (&d.face_texcoords, &d.face_normals) {
                 (None, None) => {}
-                (Some(t), None) => write!(w, "/{}", t[k] + 1)?,
-                (None, Some(nn)) => write!(w, "//{}", nn[k] + 1)?,
-                (Some(t), Some(nn)) => write!(w, "/{}/{}", t[k] + 1, nn[k] + 1)?,
+                (Some(t), None) => {
+                    o.bytes(b"/")?;
+                    o.uint(u64::from(t[k]) + 1)?;
+                }
+                (None, Some(nn)) => {
+                    o.bytes(b"//")?;
+                    o.uint(u64::from(nn[k]) + 1)?;
+                }
+                (Some(t), Some(nn)) => {
+                    o.bytes(b"/")?;
+                    o.uint(u64::from(t[k]) + 1)?;
+                    o.bytes(b"/")?;
+                    o.uint(u64::from(nn[k]) + 1)?;
+                }
             }
         }
-        w.write_all(b"\n")?;
+        o.newline()?;
         c += n as usize;
     }
     let t = &d.tags;
     if let Some(ib) = t.interpolate_boundary {
-        writeln!(w, "t interpolateboundary 1/0/0 {}", ib.code())?;
+        o.bytes(b"t interpolateboundary 1/0/0 ")?;
+        o.int(ib.code())?;
+        o.newline()?;
     }
     if let Some(k) = t.face_varying_interpolate_boundary {
-        writeln!(w, "t facevaryinginterpolateboundary 1/0/0 {k}")?;
+        o.bytes(b"t facevaryinginterpolateboundary 1/0/0 ")?;
+        o.uint(u64::from(k))?;
+        o.newline()?;
     }
     if let Some(m) = t.crease_method {
-        writeln!(w, "t creasemethod 0/0/1 {}", m.name())?;
+        o.bytes(b"t creasemethod 0/0/1 ")?;
+        o.bytes(m.name().as_bytes())?;
+        o.newline()?;
     }
     if let Some(s) = t.smooth_triangles {
-        writeln!(w, "t smoothtriangles 0/0/1 {}", s.name())?;
+        o.bytes(b"t smoothtriangles 0/0/1 ")?;
+        o.bytes(s.name().as_bytes())?;
+        o.newline()?;
     }
+    // Tag values are always shortest: they are subdivision parameters, not coordinates.
     for c in &t.creases {
-        writeln!(w, "t crease 2/1/0 {} {} {}", c.v0, c.v1, c.sharpness)?;
+        o.bytes(b"t crease 2/1/0 ")?;
+        o.uint(u64::from(c.v0))?;
+        o.bytes(b" ")?;
+        o.uint(u64::from(c.v1))?;
+        o.bytes(b" ")?;
+        o.float_shortest(c.sharpness)?;
+        o.newline()?;
     }
-    for (v, s) in &t.corners {
-        writeln!(w, "t corner 1/1/0 {v} {s}")?;
+    for &(v, s) in &t.corners {
+        o.bytes(b"t corner 1/1/0 ")?;
+        o.uint(u64::from(v))?;
+        o.bytes(b" ")?;
+        o.float_shortest(s)?;
+        o.newline()?;
     }
     if !t.holes.is_empty() {
-        write!(w, "t hole {}/0/0", t.holes.len())?;
-        join(&mut w, &t.holes)?;
-        w.write_all(b"\n")?;
+        o.bytes(b"t hole ")?;
+        o.uint(t.holes.len() as u64)?;
+        o.bytes(b"/0/0")?;
+        for &h in &t.holes {
+            o.bytes(b" ")?;
+            o.uint(u64::from(h))?;
+        }
+        o.newline()?;
     }
     for r in &t.other {
-        write!(
-            w,
-            "t {} {}/{}/{}",
-            r.name,
-            r.ints.len(),
-            r.floats.len(),
-            r.strings.len()
-        )?;
-        join(&mut w, &r.ints)?;
-        join(&mut w, &r.floats)?;
-        join(&mut w, &r.strings)?;
-        w.write_all(b"\n")?;
+        o.bytes(b"t ")?;
+        o.bytes(r.name.as_bytes())?;
+        o.bytes(b" ")?;
+        o.uint(r.ints.len() as u64)?;
+        o.bytes(b"/")?;
+        o.uint(r.floats.len() as u64)?;
+        o.bytes(b"/")?;
+        o.uint(r.strings.len() as u64)?;
+        for &i in &r.ints {
+            o.bytes(b" ")?;
+            o.int(i)?;
+        }
+        for &x in &r.floats {
+            o.bytes(b" ")?;
+            o.float_shortest(x)?;
+        }
+        for s in &r.strings {
+            o.bytes(b" ")?;
+            o.bytes(s.as_bytes())?;
+        }
+        // A line ending in `\` continues on the next one: end it with an empty comment.
+        if r.strings.last().is_some_and(|s| s.ends_with('\\')) {
+            o.bytes(b" #")?;
+        }
+        o.newline()?;
     }
-    w.flush()?;
+    o.finish()?;
     Ok(())
 }
 
@@ -669,5 +793,27 @@ fn write_obj_inner(w: impl Write, d: &ObjData) -> Result<(), WriteError> {
 /// # Ok::<(), krpa_mesh::MeshError>(())
 /// ```
 pub fn write_obj_file(path: impl AsRef<Path>, data: &ObjData) -> Result<(), MeshError> {
-    crate::io_util::write_atomically(path.as_ref(), |w| write_obj_inner(w, data))
+    write_obj_file_with(path, data, Precision::Shortest)
+}
+
+/// Writes `data` to `path` as [`write_obj_file`] does, with the float formatting
+/// `precision`; the text streams through a 256 KiB buffer into the temporary file.
+///
+/// # Errors
+/// As [`write_obj_file`].
+///
+/// ```
+/// let d = krpa_mesh::obj::parse_obj("v 0.5 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")?;
+/// let path = std::env::temp_dir().join("krpa_mesh_doc_write_obj_file_with.obj");
+/// krpa_mesh::obj::write_obj_file_with(&path, &d, krpa_mesh::Precision::F32)?;
+/// assert!(krpa_mesh::obj::read_obj(&path)?.same_content(&d));
+/// # std::fs::remove_file(&path).ok();
+/// # Ok::<(), krpa_mesh::MeshError>(())
+/// ```
+pub fn write_obj_file_with(
+    path: impl AsRef<Path>,
+    data: &ObjData,
+    precision: Precision,
+) -> Result<(), MeshError> {
+    crate::io_util::write_atomically_inner(path.as_ref(), |w| write_obj_inner(w, data, precision))
 }

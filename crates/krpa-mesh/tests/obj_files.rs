@@ -239,3 +239,90 @@ fn missing_file_is_an_io_error() {
     let e = read_obj("/nonexistent/krpa/none.obj").unwrap_err();
     assert!(matches!(e, MeshError::Io { ref path, .. } if path.contains("none.obj")));
 }
+
+/// Issue 12: a tag string ending in a backslash was written at the end of its line, where
+/// OBJ reads it as a line continuation, so krpa could not read back its own file.
+#[test]
+fn tag_string_ending_in_a_backslash_reads_back() {
+    let mut d = parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+    d.tags.other.push(krpa_mesh::tags::RawTag {
+        name: "path".into(),
+        ints: vec![1],
+        floats: vec![0.5],
+        strings: vec!["C:\\meshes\\".into()],
+    });
+    d.tags.other.push(krpa_mesh::tags::RawTag {
+        name: "after".into(),
+        ints: vec![2],
+        floats: vec![],
+        strings: vec![],
+    });
+    let mut out = Vec::new();
+    write_obj(&mut out, &d).unwrap();
+    let back = parse_obj(std::str::from_utf8(&out).unwrap()).unwrap();
+    assert!(back.same_content(&d), "{}", String::from_utf8_lossy(&out));
+}
+
+/// Tag names and strings that OBJ cannot hold are a typed error, not a file that reads back
+/// differently.
+#[test]
+fn unwritable_tag_strings_are_refused() {
+    for bad in ["two words", "a#b", ""] {
+        let mut d = parse_obj("v 0 0 0\n").unwrap();
+        d.tags.other.push(krpa_mesh::tags::RawTag {
+            name: "x".into(),
+            ints: vec![],
+            floats: vec![],
+            strings: vec![bad.into()],
+        });
+        let e = write_obj(&mut Vec::new(), &d).unwrap_err();
+        assert!(matches!(e, MeshError::Unwritable { .. }), "{bad:?}: {e}");
+    }
+}
+
+/// The text of the writer: integral values without `.0`, shortest digits, exponents for
+/// large and small magnitudes, faces and tags as OpenSubdiv's shapes write them.
+#[test]
+fn obj_writer_text() {
+    let d = parse_obj("v 1 -0 0.1\nv 1e+300 1.5e-300 -2.5\nv 0 1 123456789\nf 1 2 3\nt crease 2/1/0 0 1 2.5\nt corner 1/1/0 2 10\n").unwrap();
+    let mut out = Vec::new();
+    write_obj(&mut out, &d).unwrap();
+    assert_eq!(
+        String::from_utf8(out).unwrap(),
+        "v 1 -0 0.1\nv 1e+300 1.5e-300 -2.5\nv 0 1 123456789\nf 1 2 3\nt crease 2/1/0 0 1 2.5\nt corner 1/1/0 2 10\n"
+    );
+}
+
+proptest::proptest! {
+    /// Shortest formatting reads back bit for bit; the f32 choice reads back as the same
+    /// f32 with at most 9 significant digits.
+    #[test]
+    fn obj_floats_round_trip(xs in proptest::collection::vec(proptest::num::f64::NORMAL | proptest::num::f64::SUBNORMAL | proptest::num::f64::ZERO, 3..30)) {
+        let mut d = krpa_mesh::obj::ObjData::default();
+        for c in xs.chunks_exact(3) {
+            d.positions.push([c[0], c[1], c[2]]);
+        }
+        let mut out = Vec::new();
+        write_obj(&mut out, &d).unwrap();
+        let back = parse_obj(std::str::from_utf8(&out).unwrap()).unwrap();
+        proptest::prop_assert_eq!(
+            back.positions.iter().flatten().map(|x| x.to_bits()).collect::<Vec<_>>(),
+            d.positions.iter().flatten().map(|x| x.to_bits()).collect::<Vec<_>>()
+        );
+        let mut out = Vec::new();
+        krpa_mesh::obj::write_obj_with(&mut out, &d, krpa_mesh::Precision::F32).unwrap();
+        let text = std::str::from_utf8(&out).unwrap();
+        for tok in text.split_ascii_whitespace().filter(|t| *t != "v") {
+            let x: f64 = tok.parse().unwrap();
+            if !(x as f32).is_finite() || (x as f32 == 0.0 && x != 0.0) {
+                continue; // out of f32's range: written as the f64
+            }
+            let digits = tok.split(['e', 'E']).next().unwrap().chars().filter(|c| c.is_ascii_digit()).collect::<String>();
+            proptest::prop_assert!(digits.trim_start_matches('0').trim_end_matches('0').len() <= 9, "{}", tok);
+        }
+        let back = parse_obj(text).unwrap();
+        for (a, b) in back.positions.iter().flatten().zip(d.positions.iter().flatten()) {
+            proptest::prop_assert_eq!((*a as f32).to_bits(), (*b as f32).to_bits());
+        }
+    }
+}
