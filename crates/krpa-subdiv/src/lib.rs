@@ -52,6 +52,7 @@
 mod butterfly;
 mod descriptor;
 mod dual;
+mod eigen;
 mod error;
 mod kobbelt;
 mod level;
@@ -69,6 +70,10 @@ mod warning;
 pub use butterfly::butterfly;
 pub use descriptor::TopologyDescriptor;
 pub use dual::{doo_sabin, mid_edge};
+pub use eigen::{
+    EigenAnalysis, EigenError, MAX_VALENCE, ReifTest, SubdivisionMatrix, VertexConfig,
+    eigenvalue_table,
+};
 
 pub use error::SubdivError;
 pub use kobbelt::kobbelt;
