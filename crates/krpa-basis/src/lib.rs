@@ -29,6 +29,7 @@
 //! assert_eq!(bernstein_all(3, 0.5), vec![0.125, 0.375, 0.375, 0.125]);
 //! ```
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 // The algorithms follow the published index notation (The NURBS Book, Farin); iterator
 // rewrites of those loops would obscure the correspondence with the references.
 #![allow(clippy::needless_range_loop)]

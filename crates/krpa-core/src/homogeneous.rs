@@ -23,6 +23,7 @@ use num_traits::{One, Zero};
 /// assert_eq!(m.project(), [1.5, 0.0]);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Homogeneous<P: Linear> {
     /// The weighted point `w P`.
     pub wp: P,

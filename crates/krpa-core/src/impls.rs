@@ -112,7 +112,7 @@ impl<S: Real> Cross for [S; 3] {
 #[cfg(feature = "glam")]
 mod glam_impls {
     use super::*;
-    use glam::{DVec2, DVec3, DVec4, Vec2, Vec3, Vec4};
+    use glam::{DVec2, DVec3, DVec4, Vec2, Vec3, Vec3A, Vec4};
 
     macro_rules! glam_impl {
         ($t:ty, $s:ty, $n:expr) => {
@@ -161,6 +161,7 @@ mod glam_impls {
     }
     glam_impl!(Vec2, f32, 2);
     glam_impl!(Vec3, f32, 3);
+    glam_impl!(Vec3A, f32, 3);
     glam_impl!(Vec4, f32, 4);
     glam_impl!(DVec2, f64, 2);
     glam_impl!(DVec3, f64, 3);
@@ -170,6 +171,12 @@ mod glam_impls {
         #[inline]
         fn cross(self, o: Self) -> Self {
             Vec3::cross(self, o)
+        }
+    }
+    impl Cross for Vec3A {
+        #[inline]
+        fn cross(self, o: Self) -> Self {
+            Vec3A::cross(self, o)
         }
     }
     impl Cross for DVec3 {
@@ -223,6 +230,51 @@ mod nalgebra_impls {
         #[inline]
         fn from_fn(mut f: impl FnMut(usize) -> S) -> Self {
             SVector::from_fn(|i, _| f(i))
+        }
+    }
+    // Points: the affine combinations act on the coordinates, as for vectors (krpa forms
+    // only combinations whose weights sum to one, or differences, so the result is again a
+    // point or a vector as the caller intends).
+    impl<S: Real + nalgebra::Scalar, const D: usize> Linear for nalgebra::Point<S, D> {
+        type Scalar = S;
+        #[inline]
+        fn zero() -> Self {
+            nalgebra::Point::from(<SVector<S, D> as Linear>::zero())
+        }
+        #[inline]
+        fn add(self, o: Self) -> Self {
+            nalgebra::Point::from(Linear::add(self.coords, o.coords))
+        }
+        #[inline]
+        fn sub(self, o: Self) -> Self {
+            nalgebra::Point::from(Linear::sub(self.coords, o.coords))
+        }
+        #[inline]
+        fn scale(self, s: S) -> Self {
+            nalgebra::Point::from(Linear::scale(self.coords, s))
+        }
+    }
+    impl<S: Real + nalgebra::Scalar, const D: usize> Euclidean for nalgebra::Point<S, D> {
+        #[inline]
+        fn dot(self, o: Self) -> S {
+            Euclidean::dot(self.coords, o.coords)
+        }
+    }
+    impl<S: Real + nalgebra::Scalar, const D: usize> Coordinates for nalgebra::Point<S, D> {
+        const DIM: usize = D;
+        #[inline]
+        fn coord(&self, i: usize) -> S {
+            Coordinates::coord(&self.coords, i)
+        }
+        #[inline]
+        fn from_fn(f: impl FnMut(usize) -> S) -> Self {
+            nalgebra::Point::from(<SVector<S, D> as Coordinates>::from_fn(f))
+        }
+    }
+    impl<S: Real + nalgebra::Scalar> Cross for nalgebra::Point<S, 3> {
+        #[inline]
+        fn cross(self, o: Self) -> Self {
+            nalgebra::Point::from(Cross::cross(self.coords, o.coords))
         }
     }
     impl<S: Real + nalgebra::Scalar> Cross for SVector<S, 3> {

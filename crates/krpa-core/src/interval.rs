@@ -44,10 +44,34 @@ impl std::error::Error for IntervalError {}
 /// assert!(d.contains(1.0) && !d.contains(0.0));
 /// assert!(Interval::new(2.0_f64, 1.0).is_err());
 /// ```
+///
+/// With the `serde` feature an interval is written as `[lo, hi]` and checked by
+/// [`Interval::new`] when read, so a reversed or non-finite interval is a deserialisation
+/// error.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "[S; 2]", into = "[S; 2]")
+)]
 pub struct Interval<S: Real> {
     lo: S,
     hi: S,
+}
+
+impl<S: Real> TryFrom<[S; 2]> for Interval<S> {
+    type Error = IntervalError;
+    /// `[lo, hi]` through [`Interval::new`].
+    fn try_from([lo, hi]: [S; 2]) -> Result<Self, IntervalError> {
+        Self::new(lo, hi)
+    }
+}
+
+impl<S: Real> From<Interval<S>> for [S; 2] {
+    /// `[lo, hi]`.
+    fn from(i: Interval<S>) -> Self {
+        [i.lo, i.hi]
+    }
 }
 
 impl<S: Real> Interval<S> {

@@ -30,6 +30,7 @@
 //! assert_eq!(h.project(), b);
 //! ```
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 
 mod homogeneous;
 mod impls;

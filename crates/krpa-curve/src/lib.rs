@@ -28,6 +28,7 @@
 //! assert!((curvature(&circle, 0.3).unwrap() - 0.5).abs() < 1e-12);
 //! ```
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 
 mod error;
 mod traits;

@@ -28,6 +28,7 @@
 //! # Ok::<(), krpa_implicit::ImplicitError>(())
 //! ```
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 // Small fixed-size linear algebra reads best with explicit indices.
 #![allow(clippy::needless_range_loop)]
 

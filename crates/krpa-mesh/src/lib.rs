@@ -21,6 +21,7 @@
 //! # Ok::<(), krpa_mesh::MeshError>(())
 //! ```
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 
 mod attributes;
 mod convert;

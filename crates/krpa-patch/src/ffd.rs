@@ -511,6 +511,7 @@ struct FfdScratch<S> {
 }
 
 #[cfg(feature = "mesh")]
+#[cfg_attr(docsrs, doc(cfg(feature = "mesh")))]
 impl FreeFormDeformation<[f64; 3]> {
     /// Deforms every vertex position of a [`krpa_mesh::SurfaceMesh`] in place (feature
     /// `mesh`); the connectivity is untouched.

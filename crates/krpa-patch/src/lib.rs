@@ -18,6 +18,7 @@
 //! assert!((k.gaussian - 0.25).abs() < 1e-12);
 //! ```
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 
 mod error;
 mod traits;

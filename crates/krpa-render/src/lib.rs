@@ -28,6 +28,7 @@
 //! assert!(text.starts_with("<?xml") && text.contains("<svg") && text.contains("<polyline"));
 //! ```
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 
 mod camera;
 mod color;

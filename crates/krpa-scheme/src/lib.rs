@@ -26,6 +26,7 @@
 //! assert_eq!(mask.sum(), 1.0);
 //! ```
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 
 mod crease;
 mod extra;

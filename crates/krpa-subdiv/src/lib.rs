@@ -46,6 +46,7 @@
 //! assert!((l1[0] - DVec3::splat(2.0 / 9.0)).length() < 1e-15);
 //! ```
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 // Index loops mirror the CSR relations (several parallel arrays per component).
 #![allow(clippy::needless_range_loop)]
 
@@ -74,6 +75,7 @@ pub use error::SubdivError;
 pub use kobbelt::kobbelt;
 pub use level::Level;
 #[cfg(feature = "mesh")]
+#[cfg_attr(docsrs, doc(cfg(feature = "mesh")))]
 pub use mesh::{MeshConversionError, MeshTopology};
 pub use polymesh::{PolyMesh, SchemeError};
 pub use primvar::{Primvar, PrimvarRefiner};

@@ -32,6 +32,7 @@
 //! assert_eq!(mesh.triangles.len(), 64);
 //! ```
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 // The algorithms follow Farin's index notation; iterator rewrites would obscure it.
 #![allow(clippy::needless_range_loop)]
 #![allow(clippy::too_many_arguments)]
@@ -40,6 +41,7 @@ pub mod bezier;
 mod error;
 pub mod join;
 #[cfg(feature = "mesh")]
+#[cfg_attr(docsrs, doc(cfg(feature = "mesh")))]
 pub mod mesh;
 pub mod pattern;
 pub mod phong;
@@ -50,6 +52,7 @@ pub use bezier::BezierTriangle;
 pub use error::TriError;
 pub use join::{c0_gap, c1_gap, join_c0, join_c1};
 #[cfg(feature = "mesh")]
+#[cfg_attr(docsrs, doc(cfg(feature = "mesh")))]
 pub use mesh::{MeshLevels, phong_tessellate_mesh, pn_tessellate_mesh};
 pub use pattern::{Domain, Location, MAX_LEVEL, Pattern, PatternPoint};
 pub use phong::{DEFAULT_ALPHA, PhongQuad, PhongTriangle};
