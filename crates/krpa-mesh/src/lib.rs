@@ -6,7 +6,7 @@
 //!   ([`SurfaceMesh::from_polygons`]), navigation and circulators, typed [`Attributes`],
 //!   sharpness and hole tags, Euler operations with `can_*` checks, [`SurfaceMesh::compact`],
 //!   [`SurfaceMesh::validate`], and whole-mesh queries.
-//! * [`formats`]: OFF and PLY (ASCII and binary).
+//! * [`formats`]: OFF and PLY (ASCII and binary); [`stl`]: STL (ASCII and binary).
 //! * [`obj`]: Wavefront OBJ reading and writing with OpenSubdiv's subdivision tags, into a
 //!   plain polygon soup ([`obj::ObjData`]) that needs no half-edge structure.
 //! * [`tags`]: the subdivision tags (creases, corners, holes, boundary and crease rules).
@@ -32,6 +32,7 @@ mod mesh;
 pub mod obj;
 mod ops;
 mod query;
+pub mod stl;
 pub mod tags;
 
 pub use attributes::Attributes;
