@@ -6,7 +6,8 @@
 //!   ([`SurfaceMesh::from_polygons`]), navigation and circulators, typed [`Attributes`],
 //!   sharpness and hole tags, Euler operations with `can_*` checks, [`SurfaceMesh::compact`],
 //!   [`SurfaceMesh::validate`], and whole-mesh queries.
-//! * [`formats`]: OFF and PLY (ASCII and binary); [`stl`]: STL (ASCII and binary).
+//! * [`formats`]: OFF and PLY (ASCII and binary); [`stl`]: STL (ASCII and binary);
+//!   `gltf` (feature `gltf`): glTF 2.0 export, `.glb` and `.gltf`.
 //! * [`obj`]: Wavefront OBJ reading and writing with OpenSubdiv's subdivision tags, into a
 //!   plain polygon soup ([`obj::ObjData`]) that needs no half-edge structure.
 //! * [`tags`]: the subdivision tags (creases, corners, holes, boundary and crease rules).
@@ -27,6 +28,9 @@ mod attributes;
 mod convert;
 mod error;
 pub mod formats;
+#[cfg(feature = "gltf")]
+#[cfg_attr(docsrs, doc(cfg(feature = "gltf")))]
+pub mod gltf;
 mod io_util;
 mod mesh;
 pub mod obj;
