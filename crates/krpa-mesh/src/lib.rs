@@ -6,7 +6,8 @@
 //!   ([`SurfaceMesh::from_polygons`]), navigation and circulators, typed [`Attributes`],
 //!   sharpness and hole tags, Euler operations with `can_*` checks, [`SurfaceMesh::compact`],
 //!   [`SurfaceMesh::validate`], and whole-mesh queries.
-//! * [`formats`]: OFF and PLY (ASCII and binary, streaming).
+//! * [`formats`]: OFF and PLY (ASCII and binary, streaming); [`stl`]: STL (ASCII and binary);
+//!   `gltf` (feature `gltf`): glTF 2.0 export, `.glb` and `.gltf`.
 //! * [`io_util`]: reading under a size limit, atomic writes (through symlinks, cleaned up
 //!   on signals), the float [`Precision`] of the text writers.
 //! * [`obj`]: Wavefront OBJ reading and writing with OpenSubdiv's subdivision tags, into a
@@ -23,17 +24,22 @@
 //! # Ok::<(), krpa_mesh::MeshError>(())
 //! ```
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 
 mod attributes;
 mod convert;
 mod error;
 pub mod formats;
+#[cfg(feature = "gltf")]
+#[cfg_attr(docsrs, doc(cfg(feature = "gltf")))]
+pub mod gltf;
 pub mod io_util;
 mod mesh;
 pub mod obj;
 mod ops;
 mod ply;
 mod query;
+pub mod stl;
 pub mod tags;
 
 pub use attributes::Attributes;
