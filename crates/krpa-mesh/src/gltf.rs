@@ -430,7 +430,7 @@ pub fn write_gltf(w: impl Write, d: &ObjData) -> Result<(), MeshError> {
 /// # Errors
 /// As [`write_glb`].
 pub fn write_glb_file(path: impl AsRef<Path>, d: &ObjData) -> Result<(), MeshError> {
-    crate::io_util::write_atomically(path.as_ref(), |w| write_glb_inner(w, d))
+    crate::io_util::write_atomically_inner(path.as_ref(), |w| write_glb_inner(w, d))
 }
 
 /// Writes `.gltf` to `path` through a temporary sibling and a rename.
@@ -438,7 +438,7 @@ pub fn write_glb_file(path: impl AsRef<Path>, d: &ObjData) -> Result<(), MeshErr
 /// # Errors
 /// As [`write_gltf`].
 pub fn write_gltf_file(path: impl AsRef<Path>, d: &ObjData) -> Result<(), MeshError> {
-    crate::io_util::write_atomically(path.as_ref(), |w| write_gltf_inner(w, d))
+    crate::io_util::write_atomically_inner(path.as_ref(), |w| write_gltf_inner(w, d))
 }
 
 #[cfg(test)]

@@ -430,5 +430,5 @@ pub fn write_stl(w: impl Write, d: &ObjData, binary: bool) -> Result<(), MeshErr
 /// # Errors
 /// As [`write_stl`].
 pub fn write_stl_file(path: impl AsRef<Path>, d: &ObjData, binary: bool) -> Result<(), MeshError> {
-    crate::io_util::write_atomically(path.as_ref(), |w| write_stl_inner(w, d, binary))
+    crate::io_util::write_atomically_inner(path.as_ref(), |w| write_stl_inner(w, d, binary))
 }
