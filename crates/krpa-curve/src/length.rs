@@ -6,7 +6,9 @@
 //! and table 25.4): the interval is cut into 8 panels, and a panel whose estimate differs
 //! from the sum of the estimates over its two halves by more than its share of `accuracy`
 //! is bisected recursively. `accuracy` is an absolute error in length, in the units of the
-//! points. The share halves with each bisection, and a panel is also accepted when the
+//! points, but never finer than `16 eps` of the length estimated from the 8 panels (finer
+//! is below the rounding of the speed itself: with control points of size 1e200 the speed
+//! carries noise of about 1e184). The share halves with each bisection, and a panel is also accepted when the
 //! difference is at the level of rounding (`16 eps` of its length), after 40 bisections, or
 //! once one integral has made 2^16 bisections in all, so the work is bounded whatever the
 //! curve. Speeds with kinks or cusps (piecewise curves evaluated across their joints,
@@ -104,22 +106,30 @@ pub(crate) fn integrate<S: Real>(
     }
     let mut budget = MAX_BISECTIONS;
     let n = S::from_usize(INITIAL_PANELS);
-    let share = accuracy / n;
-    let mut total = S::zero();
+    let mut panels = [(S::zero(), S::zero(), S::zero()); INITIAL_PANELS];
+    let mut estimate = S::zero();
     let mut lo = a;
-    for i in 1..=INITIAL_PANELS {
-        let hi = if i == INITIAL_PANELS {
+    for (i, panel) in panels.iter_mut().enumerate() {
+        let hi = if i + 1 == INITIAL_PANELS {
             b
         } else {
-            a + (b - a) * (S::from_usize(i) / n)
+            a + (b - a) * (S::from_usize(i + 1) / n)
         };
         let whole = gauss_legendre_7(lo, hi, f);
         if !whole.is_finite() {
             let mid = (lo + hi) * S::from_f64(0.5);
             return Err(CurveError::SpeedNotFinite { t: mid.as_f64() });
         }
-        total += adaptive(lo, hi, whole, share, 0, &mut budget, f)?;
+        estimate += whole.abs();
+        *panel = (lo, hi, whole);
         lo = hi;
+    }
+    // No finer than the rounding of the length itself.
+    let accuracy = accuracy.max(S::from_f64(16.0) * S::EPSILON_REL * estimate);
+    let share = accuracy / n;
+    let mut total = S::zero();
+    for (lo, hi, whole) in panels {
+        total += adaptive(lo, hi, whole, share, 0, &mut budget, f)?;
     }
     if total.is_finite() {
         Ok(total)

@@ -242,3 +242,33 @@ fn arc_length_table_with_huge_interval_count_is_an_error() {
     let t = ArcLengthTable::new(&c, 4, 1e-12).unwrap();
     assert!(t.uniform_parameters(&c, usize::MAX).is_err());
 }
+
+/// Found by krpa-fuzz: one control point of size 1e200 among small ones makes the speed
+/// noisy at the 1e184 level where the big differences cancel, and the quadrature bisected
+/// to its budget (16 s in a debug build for degree 7). The accuracy is now never finer than
+/// the rounding of the length itself, and the result agrees with a fine polyline.
+#[test]
+fn arc_length_with_one_huge_control_point_converges() {
+    let pts = vec![
+        [-2.4, -9.0],
+        [0.6, 7.0],
+        [-0.6, 9.4],
+        [-9.9, -7.0],
+        [1.5, -9.1],
+        [0.0, 1e200],
+        [4.0, 2.4],
+        [-4.2, 1.3],
+    ];
+    let c = BezierCurve::new(pts).unwrap();
+    let l = total_arc_length(&c, 1e-6).unwrap();
+    let n = 100_000;
+    let mut poly = 0.0;
+    let mut prev = c.point(0.0);
+    for i in 1..=n {
+        let p = c.point(i as f64 / n as f64);
+        poly += ((p[0] - prev[0]) / 1e200).hypot((p[1] - prev[1]) / 1e200) * 1e200;
+        prev = p;
+    }
+    assert!(l >= poly * (1.0 - 1e-12), "{l} vs polyline {poly}");
+    assert!((l - poly).abs() <= 1e-8 * l, "{l} vs polyline {poly}");
+}

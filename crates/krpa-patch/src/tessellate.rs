@@ -696,12 +696,15 @@ fn edge_uv<S: Real>(edge: usize, x: S) -> (S, S) {
     }
 }
 
-/// Dyadic bisection of an edge curve: the sorted edge parameters (0 and 1 included).
+/// Dyadic bisection of an edge curve: the sorted edge parameters (0 and 1 included), or
+/// [`PatchError::MemoryBudget`] once the points would make a grid over `budget` bytes.
 fn subdivide_edge<P: Euclidean>(
     eval: &impl Fn(P::Scalar) -> P,
     tol: P::Scalar,
     max_depth: u32,
-) -> Vec<P::Scalar> {
+    budget: usize,
+) -> Result<Vec<P::Scalar>, PatchError> {
+    let max_points = edge_point_limit::<P>(budget);
     #[allow(clippy::too_many_arguments)]
     fn rec<P: Euclidean>(
         eval: &impl Fn(P::Scalar) -> P,
@@ -712,9 +715,13 @@ fn subdivide_edge<P: Euclidean>(
         pa: P,
         pb: P,
         out: &mut Vec<P::Scalar>,
-    ) {
+        max_points: usize,
+    ) -> bool {
         if depth_left == 0 {
-            return;
+            return true;
+        }
+        if out.len() >= max_points {
+            return false;
         }
         let half = P::Scalar::from_f64(0.5);
         let quarter = P::Scalar::from_f64(0.25);
@@ -726,15 +733,16 @@ fn subdivide_edge<P: Euclidean>(
             && segment_distance(q1, pa, pb) <= tol
             && segment_distance(q3, pa, pb) <= tol;
         if flat {
-            return;
+            return true;
         }
-        rec(eval, tol, depth_left - 1, a, m, pa, pm, out);
-        out.push(m);
-        rec(eval, tol, depth_left - 1, m, b, pm, pb, out);
+        rec(eval, tol, depth_left - 1, a, m, pa, pm, out, max_points) && {
+            out.push(m);
+            rec(eval, tol, depth_left - 1, m, b, pm, pb, out, max_points)
+        }
     }
     let (zero, one) = (P::Scalar::zero(), P::Scalar::one());
     let mut out = vec![zero];
-    rec(
+    let within = rec(
         eval,
         tol,
         max_depth,
@@ -743,9 +751,24 @@ fn subdivide_edge<P: Euclidean>(
         eval(zero),
         eval(one),
         &mut out,
+        max_points,
     );
+    if !within {
+        return Err(PatchError::MemoryBudget {
+            what: "adaptive tessellation (boundary edge)",
+            estimated: estimate_bytes::<P>(out.len().saturating_mul(out.len()), 1),
+            budget,
+        });
+    }
     out.push(one);
-    out
+    Ok(out)
+}
+
+/// The most points one boundary edge may get within `budget`: the interior grid has at
+/// least as many lines as the edge has points, so `points^2` grid vertices must fit.
+fn edge_point_limit<P: Linear>(budget: usize) -> usize {
+    let per_vertex = estimate_bytes::<P>(1, 1).max(1);
+    ((budget / per_vertex) as f64).sqrt() as usize + 1
 }
 
 /// Tessellates one patch adaptively to `options.tolerance` (algorithm and orientation in
@@ -778,13 +801,15 @@ where
     S::Point: Cross,
 {
     options.validate()?;
-    let edges: [Vec<<S::Point as Linear>::Scalar>; 4] = core::array::from_fn(|e| {
-        subdivide_edge(
+    let mut edges: [Vec<<S::Point as Linear>::Scalar>; 4] = Default::default();
+    for (e, slot) in edges.iter_mut().enumerate() {
+        *slot = subdivide_edge(
             &|t| edge_point(surface, e, t),
             options.tolerance,
             options.max_depth,
-        )
-    });
+            options.memory_budget,
+        )?;
+    }
     tessellate_with_edges(surface, &edges, options, options.memory_budget)
 }
 
@@ -1122,7 +1147,8 @@ where
                         &|t| edge_point(patch, e, t),
                         options.tolerance,
                         options.max_depth,
-                    );
+                        options.memory_budget,
+                    )?;
                     known.push((pts, p.clone()));
                     p
                 }

@@ -149,3 +149,22 @@ fn nan_parameter_gives_nan_surface_points() {
     // Out-of-domain parameters are still clamped.
     assert_eq!(bez.point(-1.0, 2.0), bez.point(0.0, 1.0));
 }
+
+/// Found by krpa-fuzz: a tolerance of 1e-310 at depth 23 bisected every boundary edge to
+/// 2^23 segments (32 million surface evaluations) before the budget was looked at; the
+/// edges are now held to what the budget allows for the grid they imply.
+#[test]
+fn adaptive_boundary_edges_stay_within_the_budget() {
+    let s = Sphere::new([0.0; 3], 1.0).unwrap();
+    let mut o = AdaptiveOptions::new(1e-310);
+    o.max_depth = 23;
+    o.memory_budget = 4 << 20;
+    let e = tessellate_adaptive(&s, &o).unwrap_err();
+    match e {
+        PatchError::MemoryBudget { what, budget, .. } => {
+            assert!(what.contains("edge"), "{what}");
+            assert_eq!(budget, 4 << 20);
+        }
+        other => panic!("{other:?}"),
+    }
+}
