@@ -21,7 +21,10 @@
 //!   `eval_many_with_derivative` for the Bezier curve, `eval_many` /
 //!   `eval_with_derivative_many` for the NURBS curve, which reuses the previous knot span
 //!   like curvo's evaluator), in chunks of 1024 parameters into a stack buffer that is then
-//!   summed.
+//!   summed. `krpa_evaluator` (the NURBS point groups) is the span-caching
+//!   [`NurbsCurve::evaluator`], one per pass like curvo's, whose `points` tries the cached
+//!   span and the next ones before any search and evaluates two parameters of one span side
+//!   by side (bit for bit the results of `eval`).
 //! * curvo: one `evaluator()` per pass over the parameters (it caches the last knot span),
 //!   `point_at` for points and `rational_derivatives(t, 1)` (point and derivative from one
 //!   basis pass) for `_d1`.
@@ -417,6 +420,15 @@ fn nurbs_point_kernels<'a>(
             Box::new(|ts| {
                 batched(ts, |c, p, _| {
                     k.eval_many(c, p).expect("lengths match");
+                })
+            }),
+        ),
+        (
+            "krpa_evaluator",
+            Box::new(|ts| {
+                let mut e = k.evaluator();
+                batched(ts, |c, p, _| {
+                    e.points(c, p).expect("lengths match");
                 })
             }),
         ),
