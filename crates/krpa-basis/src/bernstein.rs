@@ -85,6 +85,10 @@ pub(crate) fn fill_bernstein<S: Real>(n: usize, t: S, out: &mut [S]) {
 /// All Bernstein polynomials of degree `n` at `t` as a vector of length `n + 1` (see
 /// [`bernstein_all_into`]).
 ///
+/// # Panics
+/// When the output size `n + 1` overflows `usize` or cannot be allocated (the size is the
+/// caller's; no input data can cause it).
+///
 /// ```
 /// use krpa_basis::bernstein_all;
 /// let b = bernstein_all(2, 0.25_f64);
@@ -102,6 +106,10 @@ pub fn bernstein_all<S: Real>(n: usize, t: S) -> Vec<S> {
 /// The single Bernstein polynomial `B_{i,n}(t)`, 0 for `i > n` (*The NURBS Book* A1.2: the
 /// same triangular recurrence, restricted to the entries that reach `B_{i,n}`). `t` is not
 /// clamped.
+///
+/// # Panics
+/// When the output size `n + 1` overflows `usize` or cannot be allocated (the size is the
+/// caller's; no input data can cause it).
 ///
 /// ```
 /// use krpa_basis::bernstein;
@@ -132,6 +140,10 @@ pub fn bernstein<S: Real>(i: usize, n: usize, t: S) -> S {
 /// `B'_{i,m} = m (B_{i-1,m-1} - B_{i,m-1})` (with `B_{-1,m-1} = B_{m,m-1} = 0`) `r` times,
 /// for `m = n - r + 1, ..., n` (Farin, *CAGD*, section 5.3; *The NURBS Book* eq. 1.9). `t` is
 /// not clamped.
+///
+/// # Panics
+/// When the output size `(k + 1) (n + 1)` overflows `usize` or cannot be allocated (the size is the
+/// caller's; no input data can cause it).
 ///
 /// ```
 /// use krpa_basis::bernstein_ders;
@@ -188,6 +200,10 @@ pub fn bernstein_ders<S: Real>(n: usize, t: S, k: usize) -> Vec<Vec<S>> {
 /// `Q_i = (i / (n + 1)) P_{i-1} + (1 - i / (n + 1)) P_i` for `i = 0..=n+1`
 /// (*The NURBS Book* eq. 5.41 with `t = 1`; Farin, *CAGD*, section 5.1). Row `i` holds the
 /// weights of output point `Q_i`; every row sums to one.
+///
+/// # Panics
+/// When `n + 1` exceeds [`MAX_ELEVATED_DEGREE`], as [`elevation_matrix_by`] (a caller bug;
+/// [`elevate_bezier_points`] has no limit).
 ///
 /// ```
 /// use krpa_basis::elevation_matrix;
@@ -343,6 +359,10 @@ pub(crate) fn apply_matrix<P: Linear>(m: &[Vec<P::Scalar>], p: &[P]) -> Vec<P> {
 /// the cubic case). Row `j` is the coefficient of `t^j`; column `i` is the power expansion of
 /// `B_{i,n}`.
 ///
+/// # Panics
+/// When the output size `(n + 1)^2` overflows `usize` or cannot be allocated (the size is the
+/// caller's; no input data can cause it).
+///
 /// ```
 /// use krpa_basis::bernstein_to_power_matrix;
 /// let m = bernstein_to_power_matrix::<f64>(2);
@@ -365,6 +385,10 @@ pub fn bernstein_to_power_matrix<S: Real>(n: usize) -> Vec<Vec<S>> {
 /// coefficients: `b = M^{-1} a` with `b_i = sum_{j <= i} C(i, j) / C(n, j) a_j` (Farin,
 /// *CAGD*, section 5.5), which follows from `t^j = sum_{i >= j} C(i, j) / C(n, j) B_{i,n}(t)`.
 /// It is lower triangular with unit first column.
+///
+/// # Panics
+/// When the output size `(n + 1)^2` overflows `usize` or cannot be allocated (the size is the
+/// caller's; no input data can cause it).
 ///
 /// ```
 /// use krpa_basis::power_to_bernstein_matrix;

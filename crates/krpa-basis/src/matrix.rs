@@ -192,6 +192,10 @@ pub fn eval_matrix_form<P: Linear>(m: &Mat4<P::Scalar>, g: &[P; 4], t: P::Scalar
 /// (the rows of [`bernstein_to_power_matrix`] reversed).
 /// `n = 3` is [`bezier_matrix`].
 ///
+/// # Panics
+/// When the output size `(n + 1)^2` overflows `usize` or cannot be allocated (the size is the
+/// caller's; no input data can cause it).
+///
 /// ```
 /// use krpa_basis::{bezier_matrix, bezier_matrix_n};
 /// let m = bezier_matrix_n::<f64>(3);
@@ -212,6 +216,10 @@ pub fn bezier_matrix_n<S: Real>(n: usize) -> Vec<Vec<S>> {
 ///
 /// ```text
 /// m[r][j] = C(n, i) / n! * sum_{k=j}^{n} (-1)^(k - j) C(n + 1, k - j) (n - k)^(n - i),  0^0 = 1
+/// # Panics
+/// When the output size `(n + 1)^2` overflows `usize` or cannot be allocated (the size is the
+/// caller's; no input data can cause it).
+///
 /// ```
 ///
 /// obtained by expanding the truncated-power form of the cardinal B-spline
