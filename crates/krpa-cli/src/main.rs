@@ -7,7 +7,66 @@
 //! subdivision whose estimated memory passes the budget); 4 internal (a feature this build does not have yet, such
 //! as a subdivision scheme whose engine has not landed, or a bug). Every error is one line
 //! on stderr.
+//!
+//! The command's own faults: an unwritable stderr is ignored (the exit code still tells);
+//! a closed stdout pipe (`krpa info x.obj | head -c1`) ends the command quietly with exit 0,
+//! as `cat` and `ls` end under SIGPIPE without a message; any other stdout failure (a full
+//! disk, `> /dev/full`) is exit 3 with one line on stderr. SIGINT, SIGTERM and SIGHUP
+//! remove the temporary file of an output being written (`.NAME.PID.tmp`) and then end
+//! the process as the signal does by default; SIGKILL cannot be caught, so it leaves that
+//! temporary file (never a partial output under the real name). Inputs must be regular
+//! files or pipes (a device such as `/dev/zero` is bad input) within the memory budget;
+//! an output that is a symlink is written through to its target, the link kept.
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+
+use std::io::Write as _;
+use std::sync::Mutex;
+
+/// The first error writing to stdout; later output is dropped.
+static STDOUT_ERROR: Mutex<Option<std::io::Error>> = Mutex::new(None);
+
+/// Writes one line to stdout without panicking: a failure is kept for [`main`] to report.
+pub fn print_out(args: std::fmt::Arguments<'_>) {
+    let mut failed = STDOUT_ERROR.lock().unwrap_or_else(|e| e.into_inner());
+    if failed.is_none()
+        && let Err(e) = writeln!(std::io::stdout().lock(), "{args}")
+    {
+        *failed = Some(e);
+    }
+}
+
+/// Writes one line to stderr, ignoring failure (there is nowhere left to report it).
+pub fn print_err(args: std::fmt::Arguments<'_>) {
+    let _ = writeln!(std::io::stderr().lock(), "{args}");
+}
+
+// These two shadow the standard macros in every module of this crate (declared below), so
+// that no output of the command can panic on a closed or full stream, which the standard
+// macros do (and a panic while reporting a panic aborts).
+macro_rules! println {
+    () => { $crate::print_out(format_args!("")) };
+    ($($t:tt)*) => { $crate::print_out(format_args!($($t)*)) };
+}
+macro_rules! eprintln {
+    () => { $crate::print_err(format_args!("")) };
+    ($($t:tt)*) => { $crate::print_err(format_args!($($t)*)) };
+}
+
+/// Removes the temporary files of outputs being written when SIGINT, SIGTERM or SIGHUP
+/// arrives, then ends the process as that signal does by default.
+fn install_signal_cleanup() {
+    use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
+    let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGINT, SIGTERM, SIGHUP]) else {
+        return;
+    };
+    std::thread::spawn(move || {
+        if let Some(sig) = signals.forever().next() {
+            krpa_mesh::remove_temporary_files();
+            let _ = signal_hook::low_level::emulate_default_handler(sig);
+            std::process::exit(128 + sig);
+        }
+    });
+}
 
 mod commands;
 mod engine;
@@ -117,14 +176,20 @@ pub enum Creasing {
     Chaikin,
 }
 
+/// `WIDTHxHEIGHT`, checked against the renderer's own limits (with the supersampling
+/// `render` uses), so that every size accepted here renders.
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
-    let bad = || format!("size `{s}` is not WIDTHxHEIGHT with each side 1 to 8192");
+    let bad = || {
+        format!(
+            "size `{s}` is not WIDTHxHEIGHT with each side 1 to {}",
+            krpa_render::MAX_SIDE
+        )
+    };
     let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
     let w: u32 = w.parse().map_err(|_| bad())?;
     let h: u32 = h.parse().map_err(|_| bad())?;
-    if !(1..=8192).contains(&w) || !(1..=8192).contains(&h) {
-        return Err(bad());
-    }
+    krpa_render::check_image_size(w, h, krpa_render::RenderOptions::default().supersample)
+        .map_err(|e| e.to_string())?;
     Ok((w, h))
 }
 
@@ -278,8 +343,13 @@ fn run(cli: Cli) -> Result<(), CliError> {
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(c) => c,
-        Err(e) => e.exit(),
+        Err(e) => {
+            // clap prints help to stdout and errors to stderr; neither may panic.
+            let _ = e.print();
+            return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
+        }
     };
+    install_signal_cleanup();
     // A panic is a bug: report it on one line and exit with code 4.
     std::panic::set_hook(Box::new(|info| {
         let msg = info
@@ -294,8 +364,23 @@ fn main() -> ExitCode {
             .unwrap_or_default();
         eprintln!("krpa: internal error: {}{at}", msg.replace('\n', " "));
     }));
-    match std::panic::catch_unwind(|| run(cli)) {
-        Ok(Ok(())) => ExitCode::SUCCESS,
+    let result = std::panic::catch_unwind(|| run(cli));
+    let flushed = std::io::stdout().flush();
+    let stdout_error = STDOUT_ERROR
+        .lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .take()
+        .or(flushed.err());
+    match result {
+        Ok(Ok(())) => match stdout_error {
+            None => ExitCode::SUCCESS,
+            // The reader went away (`| head`): end quietly, as other Unix tools do.
+            Some(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+            Some(e) => {
+                eprintln!("krpa: cannot write to standard output: {e}");
+                ExitCode::from(3)
+            }
+        },
         Ok(Err(e)) => {
             eprintln!("krpa: {}", e.message().replace('\n', " "));
             ExitCode::from(e.code())

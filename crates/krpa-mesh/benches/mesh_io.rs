@@ -1,10 +1,14 @@
 //! Building a half-edge mesh from a 1M-face soup, and OBJ read and write of a 1M-face mesh;
 //! the builder on the inputs that were quadratic (issue 12) at four sizes each, so that the
 //! slope shows: a bowtie vertex with N fans (split), a manifold vertex of valence N, one
-//! face of N corners.
+//! face of N corners; OBJ and PLY writing (and PLY reading) of the 1M-face mesh, with the
+//! PLY crate krpa used before (`ply-rs-bw`) as the peer. `KRPA_BENCH_CPU=1` measures CPU
+//! time instead of wall time.
 
-use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use krpa_mesh::obj::{ObjData, parse_obj, write_obj};
+use criterion::measurement::{Measurement, ValueFormatter, WallTime};
+use criterion::{Criterion, Throughput};
+use krpa_mesh::formats::{PlyEncoding, parse_ply, write_ply};
+use krpa_mesh::obj::{ObjData, parse_obj, write_obj, write_obj_with};
 use krpa_mesh::{BuildOptions, SurfaceMesh};
 use std::hint::black_box;
 
@@ -31,7 +35,7 @@ fn grid_soup(n: u32) -> ObjData {
     d
 }
 
-fn benches(c: &mut Criterion) {
+fn benches<M: Measurement>(c: &mut Criterion<M>) {
     let d = grid_soup(1000);
     let faces = d.face_sizes.len() as u64;
     let mut g = c.benchmark_group("mesh_1M_faces");
@@ -99,7 +103,7 @@ fn hard_soups(n: u32) -> [(&'static str, ObjData); 3] {
     [("bowtie", bowtie), ("fan", fan), ("big_face", face)]
 }
 
-fn builder_slopes(c: &mut Criterion) {
+fn builder_slopes<M: Measurement>(c: &mut Criterion<M>) {
     let mut g = c.benchmark_group("build_hard_vertex");
     g.sample_size(10);
     let split = BuildOptions {
@@ -125,5 +129,167 @@ fn builder_slopes(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(mesh, benches, builder_slopes);
-criterion_main!(mesh);
+/// PLY through `ply-rs-bw` (the crate krpa used before its own codec), as krpa wrote it:
+/// one map of boxed properties per element.
+fn ply_rs_bw_write(d: &ObjData, out: &mut Vec<u8>) {
+    use ply_rs_bw::ply::{
+        Addable, DefaultElement, ElementDef, Encoding, Ply, Property, PropertyDef, PropertyType,
+        ScalarType,
+    };
+    let mut ply = Ply::<DefaultElement>::new();
+    ply.header.encoding = Encoding::BinaryLittleEndian;
+    let mut ve = ElementDef::new("vertex".to_string());
+    for n in ["x", "y", "z"] {
+        ve.properties.add(PropertyDef::new(
+            n.to_string(),
+            PropertyType::Scalar(ScalarType::Double),
+        ));
+    }
+    ply.header.elements.add(ve);
+    let mut fe = ElementDef::new("face".to_string());
+    fe.properties.add(PropertyDef::new(
+        "vertex_indices".to_string(),
+        PropertyType::List(ScalarType::UInt, ScalarType::UInt),
+    ));
+    ply.header.elements.add(fe);
+    let verts = d
+        .positions
+        .iter()
+        .map(|p| {
+            let mut e = DefaultElement::new();
+            e.insert("x".to_string(), Property::Double(p[0]));
+            e.insert("y".to_string(), Property::Double(p[1]));
+            e.insert("z".to_string(), Property::Double(p[2]));
+            e
+        })
+        .collect();
+    let mut faces = Vec::with_capacity(d.face_sizes.len());
+    let mut c = 0usize;
+    for &n in &d.face_sizes {
+        let mut e = DefaultElement::new();
+        e.insert(
+            "vertex_indices".to_string(),
+            Property::ListUInt(d.face_vertices[c..c + n as usize].to_vec()),
+        );
+        faces.push(e);
+        c += n as usize;
+    }
+    ply.payload.insert("vertex".to_string(), verts);
+    ply.payload.insert("face".to_string(), faces);
+    let _ = ply_rs_bw::writer::Writer::new().write_ply(out, &mut ply);
+}
+
+/// Writing (and reading) a 1M-face mesh: OBJ at both precisions, PLY in each encoding, and
+/// the peer `ply-rs-bw` on the same mesh; throughput in bytes of the file written.
+fn writers<M: Measurement>(c: &mut Criterion<M>) {
+    let d = grid_soup(1000);
+    let mut g = c.benchmark_group("write_1M_faces");
+    g.sample_size(10);
+    let mut obj = Vec::new();
+    write_obj(&mut obj, &d).unwrap_or(());
+    g.throughput(Throughput::Bytes(obj.len() as u64));
+    g.bench_function("obj_shortest", |b| {
+        b.iter(|| {
+            let mut out = Vec::with_capacity(obj.len());
+            write_obj(&mut out, black_box(&d)).unwrap_or(());
+            out.len()
+        })
+    });
+    g.bench_function("obj_f32", |b| {
+        b.iter(|| {
+            let mut out = Vec::with_capacity(obj.len());
+            write_obj_with(&mut out, black_box(&d), krpa_mesh::Precision::F32).unwrap_or(());
+            out.len()
+        })
+    });
+    for (name, enc) in [
+        ("ply_binary_le", PlyEncoding::BinaryLittleEndian),
+        ("ply_ascii", PlyEncoding::Ascii),
+    ] {
+        let mut bytes = Vec::new();
+        write_ply(&mut bytes, &d, enc).unwrap_or(());
+        g.throughput(Throughput::Bytes(bytes.len() as u64));
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                let mut out = Vec::with_capacity(bytes.len());
+                write_ply(&mut out, black_box(&d), enc).unwrap_or(());
+                out.len()
+            })
+        });
+        g.bench_function(format!("{name}_read"), |b| {
+            b.iter(|| {
+                parse_ply(black_box(&bytes), "bench.ply")
+                    .map(|d| d.face_sizes.len())
+                    .unwrap_or(0)
+            })
+        });
+        if enc == PlyEncoding::BinaryLittleEndian {
+            // The peer writes 4-byte list counts: its file is a little larger, and its
+            // throughput is counted on its own bytes.
+            let mut peer = Vec::new();
+            ply_rs_bw_write(&d, &mut peer);
+            g.throughput(Throughput::Bytes(peer.len() as u64));
+            g.bench_function("ply_binary_le_peer_ply_rs_bw", |b| {
+                b.iter(|| {
+                    let mut out = Vec::with_capacity(peer.len());
+                    ply_rs_bw_write(black_box(&d), &mut out);
+                    out.len()
+                })
+            });
+        }
+    }
+    g.finish();
+}
+
+/// CPU time of this process (`CLOCK_PROCESS_CPUTIME_ID` through the `cpu-time` crate), the
+/// measurement with `KRPA_BENCH_CPU=1`: on a machine shared with other work, wall time
+/// depends on how much CPU the process was given.
+struct CpuTime;
+
+static WALL: WallTime = WallTime;
+
+fn process_cpu_ns() -> u64 {
+    cpu_time::ProcessTime::try_now()
+        .map(|t| u64::try_from(t.as_duration().as_nanos()).unwrap_or(u64::MAX))
+        .unwrap_or(0)
+}
+
+impl Measurement for CpuTime {
+    type Intermediate = u64;
+    type Value = u64;
+    fn start(&self) -> u64 {
+        process_cpu_ns()
+    }
+    fn end(&self, i: u64) -> u64 {
+        process_cpu_ns().saturating_sub(i)
+    }
+    fn add(&self, a: &u64, b: &u64) -> u64 {
+        a + b
+    }
+    fn zero(&self) -> u64 {
+        0
+    }
+    fn to_f64(&self, v: &u64) -> f64 {
+        *v as f64
+    }
+    fn formatter(&self) -> &dyn ValueFormatter {
+        WALL.formatter()
+    }
+}
+
+fn run<M: Measurement>(mut c: Criterion<M>) {
+    benches(&mut c);
+    builder_slopes(&mut c);
+    writers(&mut c);
+    c.final_summary();
+}
+
+fn main() {
+    if std::env::var_os("KRPA_BENCH_CPU").is_some() {
+        run(Criterion::default()
+            .with_measurement(CpuTime)
+            .configure_from_args());
+    } else {
+        run(Criterion::default().configure_from_args());
+    }
+}

@@ -77,21 +77,27 @@ pub fn remove_temporary_files() -> usize {
     n
 }
 
-/// The file that writing `path` replaces: `path` itself, or the final target of a
-/// symlink.
+/// The file that writing `path` replaces: `path` itself, or the final target of a chain
+/// of symlinks (relative targets resolved against the link's folder; the target need not
+/// exist yet, as `echo > link` creates it).
 fn resolve_output(path: &Path) -> Result<PathBuf, MeshError> {
-    match std::fs::symlink_metadata(path) {
-        Ok(m) if m.file_type().is_symlink() => std::fs::canonicalize(path).map_err(|e| {
-            MeshError::io(
-                path,
-                &std::io::Error::new(
-                    e.kind(),
-                    format!("the symlink's target cannot be written ({e})"),
-                ),
-            )
-        }),
-        _ => Ok(path.to_path_buf()),
+    let mut p = path.to_path_buf();
+    for _ in 0..40 {
+        match std::fs::symlink_metadata(&p) {
+            Ok(m) if m.file_type().is_symlink() => {
+                let to = std::fs::read_link(&p).map_err(|e| MeshError::io(path, &e))?;
+                p = match p.parent() {
+                    Some(dir) if to.is_relative() => dir.join(to),
+                    _ => to,
+                };
+            }
+            _ => return Ok(p),
+        }
     }
+    Err(MeshError::io(
+        path,
+        &std::io::Error::other("too many levels of symbolic links"),
+    ))
 }
 
 /// Streams a file to `path` through a temporary sibling: `body` writes into a buffered

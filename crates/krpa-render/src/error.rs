@@ -11,6 +11,24 @@ pub enum RenderError {
         /// Requested height.
         height: u32,
     },
+    /// The supersampled buffers of the image would pass [`MAX_SAMPLES`](crate::MAX_SAMPLES).
+    #[error(
+        "image size {width}x{height} with {supersample}x{supersample} supersampling needs {samples} samples, over the renderer's limit of {limit} (for a square image at most {max_square}x{max_square})"
+    )]
+    TooManySamples {
+        /// Requested width.
+        width: u32,
+        /// Requested height.
+        height: u32,
+        /// Supersampling factor per side.
+        supersample: u32,
+        /// Samples needed: width x height x supersample^2.
+        samples: u64,
+        /// The limit, [`MAX_SAMPLES`](crate::MAX_SAMPLES).
+        limit: u64,
+        /// The largest square side within the limit at this supersampling.
+        max_square: u32,
+    },
     /// Nothing to draw, or nothing with a finite extent.
     #[error("the scene is empty")]
     EmptyScene,

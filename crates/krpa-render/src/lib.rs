@@ -41,4 +41,7 @@ pub use camera::{Camera, Projection, View};
 pub use color::Rgb;
 pub use error::RenderError;
 pub use io::write_atomically;
-pub use raster::{Image, Lines, Points, RenderOptions, Scene, Shading, Surface, render};
+pub use raster::{
+    Image, Lines, MAX_SAMPLES, MAX_SIDE, Points, RenderOptions, Scene, Shading, Surface,
+    check_image_size, render,
+};

@@ -387,15 +387,50 @@ impl Image {
     }
 }
 
-const MAX_SIDE: u32 = 16384;
-const MAX_SAMPLES: u64 = 80_000_000;
+/// The largest side of an image, in pixels.
+pub const MAX_SIDE: u32 = 16384;
+/// The most samples (pixels times supersampling squared) a render may hold: about 1.9 GB of
+/// colour and depth buffers (24 bytes per sample).
+pub const MAX_SAMPLES: u64 = 80_000_000;
 
-fn check_size(width: u32, height: u32, ss: u32) -> Result<(), RenderError> {
-    let samples = u64::from(width) * u64::from(height) * u64::from(ss) * u64::from(ss);
-    if width == 0 || height == 0 || width > MAX_SIDE || height > MAX_SIDE || samples > MAX_SAMPLES {
+/// Checks an image size against the renderer's limits: each side 1 to [`MAX_SIDE`] and
+/// `width * height * supersample^2` at most [`MAX_SAMPLES`]. Callers that take sizes from
+/// users (the `krpa` command) check with this, so that they accept exactly what
+/// [`render`] accepts.
+///
+/// # Errors
+/// [`RenderError::BadSize`] for a side of 0 or above [`MAX_SIDE`],
+/// [`RenderError::TooManySamples`] past [`MAX_SAMPLES`].
+///
+/// ```
+/// use krpa_render::{RenderError, check_image_size};
+/// assert!(check_image_size(2981, 2981, 3).is_ok());
+/// let e = check_image_size(3000, 3000, 3).unwrap_err();
+/// assert!(matches!(e, RenderError::TooManySamples { samples: 81_000_000, max_square: 2981, .. }));
+/// assert!(matches!(check_image_size(0, 10, 3), Err(RenderError::BadSize { .. })));
+/// ```
+pub fn check_image_size(width: u32, height: u32, supersample: u32) -> Result<(), RenderError> {
+    if width == 0 || height == 0 || width > MAX_SIDE || height > MAX_SIDE {
         return Err(RenderError::BadSize { width, height });
     }
+    let ss = u64::from(supersample.max(1));
+    let samples = u64::from(width) * u64::from(height) * ss * ss;
+    if samples > MAX_SAMPLES {
+        let max_square = ((MAX_SAMPLES / (ss * ss)) as f64).sqrt() as u32;
+        return Err(RenderError::TooManySamples {
+            width,
+            height,
+            supersample: supersample.max(1),
+            samples,
+            limit: MAX_SAMPLES,
+            max_square,
+        });
+    }
     Ok(())
+}
+
+fn check_size(width: u32, height: u32, ss: u32) -> Result<(), RenderError> {
+    check_image_size(width, height, ss)
 }
 
 /// The supersampled colour and depth buffers.
