@@ -168,24 +168,38 @@ pub fn convert(input: &Path, output: &Path) -> Result<(), CliError> {
     let target = Format::of(output)?;
     let (data, _) = read_mesh(input)?;
     write_mesh(output, &data)?;
-    if target != Format::Obj {
-        let mut lost = Vec::new();
-        if !data.tags.is_empty() {
-            lost.push("subdivision tags");
+    let lost: Vec<&str> = match target {
+        Format::Obj => {
+            if data.vertex_colors.is_empty() {
+                Vec::new()
+            } else {
+                vec!["vertex colours"]
+            }
         }
-        if !data.texcoords.is_empty() {
-            lost.push("texture coordinates");
+        Format::Ply => krpa_mesh::formats::ply_drops(&data),
+        Format::Off => {
+            let mut lost = Vec::new();
+            if !data.tags.is_empty() {
+                lost.push("subdivision tags");
+            }
+            if !data.texcoords.is_empty() {
+                lost.push("texture coordinates");
+            }
+            if !data.normals.is_empty() {
+                lost.push("normals");
+            }
+            if !data.vertex_colors.is_empty() {
+                lost.push("vertex colours");
+            }
+            lost
         }
-        if !data.normals.is_empty() {
-            lost.push("normals");
-        }
-        if !lost.is_empty() {
-            eprintln!(
-                "krpa: note: {} cannot hold {}; they are not written",
-                target.name().to_ascii_uppercase(),
-                lost.join(", ")
-            );
-        }
+    };
+    if !lost.is_empty() {
+        eprintln!(
+            "krpa: note: {} cannot hold {}; they are not written",
+            target.name().to_ascii_uppercase(),
+            lost.join(", ")
+        );
     }
     Ok(())
 }

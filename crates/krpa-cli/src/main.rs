@@ -244,12 +244,12 @@ The output is the last level: its faces (hole faces stay, tagged `t hole`, as Op
     },
     /// Convert a mesh between OBJ, OFF and PLY (by extension).
     #[command(
-        after_help = "OFF and PLY hold no subdivision tags, texture coordinates or normals; when converting an OBJ that has them, one note on stderr says what was dropped."
+        after_help = "OFF holds no subdivision tags, texture coordinates, normals or colours; PLY holds texture coordinates (per vertex, or per corner at seams), normals (per vertex), colours, but no tags; OBJ holds no colours. When the input has what the output cannot hold, one note on stderr says what was dropped. PLY is written as ASCII up to 10000 vertices plus faces and as binary little-endian beyond."
     )]
     Convert {
         /// Input mesh (.obj, .off or .ply).
         input: PathBuf,
-        /// Output mesh (.obj, .off or .ply; .ply is written as ASCII).
+        /// Output mesh (.obj, .off or .ply; .ply is ASCII for small meshes, binary for large).
         output: PathBuf,
     },
     /// Render a mesh to PNG: shaded faces, creases highlighted, optional wireframe.

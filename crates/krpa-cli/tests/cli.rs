@@ -1034,3 +1034,45 @@ fn gallery_files_exist_decode_and_are_deterministic() {
     listed.sort();
     assert_eq!(present, listed);
 }
+
+/// PLY keeps texture coordinates (per corner at the real UV seams of the production meshes)
+/// and normals: `convert` to PLY and back reads the same corner values, with no note.
+#[test]
+fn convert_to_ply_keeps_uvs_at_seams() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    for name in ["Bigguy", "ArmorGuy"] {
+        // (Bigguy is written as ASCII, ArmorGuy as binary.)
+        let input = data(&format!("meshes-uv/{name}.obj"));
+        let obj = krpa_mesh::obj::read_obj(&input).expect("obj");
+        let uvs = |d: &krpa_mesh::obj::ObjData| -> Vec<[f64; 2]> {
+            d.face_texcoords
+                .as_ref()
+                .expect("uv indices")
+                .iter()
+                .map(|&i| d.texcoords[i as usize])
+                .collect()
+        };
+        let out = dir.path().join(format!("{name}.ply"));
+        let o = krpa(&["convert", &input, out.to_str().expect("path")]);
+        assert_eq!(code(&o), 0, "{}", stderr(&o));
+        let back = krpa_mesh::formats::read_ply(&out).expect("ply");
+        assert_eq!(back.positions, obj.positions, "{name}");
+        assert_eq!(back.face_vertices, obj.face_vertices, "{name}");
+        assert_eq!(uvs(&back), uvs(&obj), "{name}");
+        // Binary PLY past 10000 vertices plus faces, ASCII below.
+        let head = std::fs::read(&out).expect("read");
+        let large = obj.positions.len() + obj.face_sizes.len() > 10_000;
+        let want: &[u8] = if large {
+            b"ply\nformat binary_little_endian 1.0\n"
+        } else {
+            b"ply\nformat ascii 1.0\n"
+        };
+        assert!(head.starts_with(want), "{name}");
+        // And back to OBJ: the same corner UVs.
+        let again = dir.path().join(format!("{name}.obj"));
+        let o = krpa(&["convert", out.to_str().expect("path"), again.to_str().expect("path")]);
+        assert_eq!(code(&o), 0, "{}", stderr(&o));
+        let round = krpa_mesh::obj::read_obj(&again).expect("obj");
+        assert_eq!(uvs(&round), uvs(&obj), "{name}");
+    }
+}

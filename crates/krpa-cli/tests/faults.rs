@@ -353,3 +353,25 @@ fn subdivide_to_a_full_disk_is_exit_3_and_leaves_nothing() {
     assert_exit_3(&o, "No space left");
     assert!(temporaries(d.path()).is_empty());
 }
+
+/// Issue 12: `krpa info` of a 1.6 MB file with one vertex shared by 40k separate triangles
+/// took 11.5 s (the builder's vertex splitting was quadratic); it is linear now.
+#[test]
+fn info_of_a_bowtie_vertex_with_40k_fans() {
+    let d = dir();
+    let mut text = String::from("v 0 0 0\n");
+    let n = 40_000;
+    for i in 0..n {
+        text.push_str(&format!("v {i} 1 0\nv {i} 0 1\n"));
+    }
+    for i in 0..n {
+        text.push_str(&format!("f 1 {} {}\n", 2 * i + 2, 2 * i + 3));
+    }
+    let input = write(d.path(), "bowtie.obj", &text);
+    let o = run(&["info", "--json", s(&input)]);
+    assert_eq!(o.status.code(), Some(0), "{:?}", stderr_lines(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("json");
+    assert_eq!(v["non_manifold_vertices"], 1);
+    assert_eq!(v["components"], n);
+    assert_eq!(v["faces"], n);
+}

@@ -188,16 +188,19 @@ fn writers<M: Measurement>(c: &mut Criterion<M>) {
     let mut obj = Vec::new();
     write_obj(&mut obj, &d).unwrap_or(());
     g.throughput(Throughput::Bytes(obj.len() as u64));
+    // Each writer writes into one reused buffer: the figures are the formatting, not the
+    // page faults of a fresh 50 MB allocation per iteration.
+    let mut out = Vec::with_capacity(2 * obj.len());
     g.bench_function("obj_shortest", |b| {
         b.iter(|| {
-            let mut out = Vec::with_capacity(obj.len());
+            out.clear();
             write_obj(&mut out, black_box(&d)).unwrap_or(());
             out.len()
         })
     });
     g.bench_function("obj_f32", |b| {
         b.iter(|| {
-            let mut out = Vec::with_capacity(obj.len());
+            out.clear();
             write_obj_with(&mut out, black_box(&d), krpa_mesh::Precision::F32).unwrap_or(());
             out.len()
         })
@@ -211,7 +214,7 @@ fn writers<M: Measurement>(c: &mut Criterion<M>) {
         g.throughput(Throughput::Bytes(bytes.len() as u64));
         g.bench_function(name, |b| {
             b.iter(|| {
-                let mut out = Vec::with_capacity(bytes.len());
+                out.clear();
                 write_ply(&mut out, black_box(&d), enc).unwrap_or(());
                 out.len()
             })
@@ -231,7 +234,7 @@ fn writers<M: Measurement>(c: &mut Criterion<M>) {
             g.throughput(Throughput::Bytes(peer.len() as u64));
             g.bench_function("ply_binary_le_peer_ply_rs_bw", |b| {
                 b.iter(|| {
-                    let mut out = Vec::with_capacity(peer.len());
+                    out.clear();
                     ply_rs_bw_write(black_box(&d), &mut out);
                     out.len()
                 })

@@ -295,6 +295,16 @@ pub(crate) struct TextOut<W: Write> {
 
 const CHUNK: usize = 1 << 18;
 
+/// Appends a formatted float, without the `.0` of integral values.
+#[inline]
+fn push_number(buf: &mut Vec<u8>, s: &[u8]) {
+    let s = match s {
+        [head @ .., b'.', b'0'] => head,
+        _ => s,
+    };
+    buf.extend_from_slice(s);
+}
+
 impl<W: Write> TextOut<W> {
     pub(crate) fn new(w: W, precision: Precision) -> Self {
         TextOut {
@@ -326,29 +336,31 @@ impl<W: Write> TextOut<W> {
     /// `NaN`, `inf`, `-inf`).
     #[inline]
     pub(crate) fn float(&mut self, x: f64) -> std::io::Result<()> {
-        let s = match self.precision {
-            Precision::Shortest => self.f.format(x),
+        match self.precision {
+            Precision::Shortest => self.float_shortest(x),
             Precision::F32 => {
                 let y = x as f32;
                 if y.is_finite() && (y != 0.0 || x == 0.0) {
-                    self.f.format(y)
+                    let s = self.f.format_finite(y).as_bytes();
+                    push_number(&mut self.buf, s);
+                    Ok(())
                 } else {
                     // Out of f32's range: the f64, shortest.
-                    self.f.format(x)
+                    self.float_shortest(x)
                 }
             }
-        };
-        let s = s.strip_suffix(".0").unwrap_or(s);
-        self.buf.extend_from_slice(s.as_bytes());
-        Ok(())
+        }
     }
 
     /// A float with [`Precision::Shortest`] whatever the writer's precision.
     #[inline]
     pub(crate) fn float_shortest(&mut self, x: f64) -> std::io::Result<()> {
-        let s = self.f.format(x);
-        let s = s.strip_suffix(".0").unwrap_or(s);
-        self.buf.extend_from_slice(s.as_bytes());
+        let s = if x.is_finite() {
+            self.f.format_finite(x)
+        } else {
+            self.f.format(x)
+        };
+        push_number(&mut self.buf, s.as_bytes());
         Ok(())
     }
 
