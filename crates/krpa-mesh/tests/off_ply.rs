@@ -399,3 +399,117 @@ fn ply_memory_limit_is_checked_from_the_header() {
         MeshError::TooLarge { .. } | MeshError::TooManyElements { .. }
     ));
 }
+
+mod ply_properties {
+    use krpa_mesh::formats::{PlyEncoding, parse_ply, write_ply};
+    use krpa_mesh::obj::ObjData;
+    use proptest::prelude::*;
+
+    const ENCODINGS: [PlyEncoding; 3] = [
+        PlyEncoding::Ascii,
+        PlyEncoding::BinaryLittleEndian,
+        PlyEncoding::BinaryBigEndian,
+    ];
+
+    /// A random soup: 3 to 12 vertices, faces of 3 to 300 corners (so that list counts
+    /// pass a byte), optional per-corner UVs, per-vertex normals and colours.
+    fn soup() -> impl Strategy<Value = ObjData> {
+        (
+            3usize..12,
+            1usize..6,
+            any::<bool>(),
+            any::<bool>(),
+            any::<bool>(),
+            any::<bool>(),
+        )
+            .prop_flat_map(|(nv, nf, uv, normals, colours, big)| {
+                let max = if big { 300 } else { 6 };
+                (
+                    proptest::collection::vec(proptest::array::uniform3(-1e9f64..1e9), nv),
+                    proptest::collection::vec(proptest::collection::vec(0..nv as u32, 3..max), nf),
+                    proptest::collection::vec(proptest::array::uniform2(-2.0f64..2.0), 1..8),
+                    proptest::collection::vec(proptest::array::uniform4(0u8..=255), nv),
+                    Just((uv, normals, colours)),
+                )
+            })
+            .prop_map(|(positions, faces, uvs, cols, (uv, normals, colours))| {
+                let mut d = ObjData {
+                    positions,
+                    ..Default::default()
+                };
+                for f in &faces {
+                    d.face_sizes.push(f.len() as u32);
+                    d.face_vertices.extend(f);
+                }
+                let nv = d.positions.len();
+                if uv {
+                    d.texcoords = uvs.clone();
+                    d.face_texcoords = Some(
+                        (0..d.face_vertices.len())
+                            .map(|k| (k % uvs.len()) as u32)
+                            .collect(),
+                    );
+                }
+                if normals {
+                    d.normals = (0..nv).map(|v| [v as f64, 0.5, -1.0]).collect();
+                    d.face_normals = Some(d.face_vertices.clone());
+                }
+                if colours {
+                    d.vertex_colors = cols
+                        .iter()
+                        .map(|c| c.map(|x| f32::from(x) / 255.0))
+                        .collect();
+                }
+                d
+            })
+    }
+
+    fn corners<const N: usize>(idx: &Option<Vec<u32>>, vals: &[[f64; N]]) -> Option<Vec<[f64; N]>> {
+        idx.as_ref()
+            .map(|i| i.iter().map(|&k| vals[k as usize]).collect())
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(300))]
+
+        /// Every encoding gives back positions and faces exactly, the UV and normal of every
+        /// corner, and the colours.
+        #[test]
+        fn round_trip(d in soup()) {
+            for enc in ENCODINGS {
+                let mut out = Vec::new();
+                write_ply(&mut out, &d, enc).unwrap();
+                let back = parse_ply(&out, "p.ply").unwrap();
+                prop_assert_eq!(&back.positions, &d.positions);
+                prop_assert_eq!(&back.face_sizes, &d.face_sizes);
+                prop_assert_eq!(&back.face_vertices, &d.face_vertices);
+                prop_assert_eq!(corners(&back.face_texcoords, &back.texcoords), corners(&d.face_texcoords, &d.texcoords));
+                prop_assert_eq!(corners(&back.face_normals, &back.normals), corners(&d.face_normals, &d.normals));
+                prop_assert_eq!(&back.vertex_colors, &d.vertex_colors);
+            }
+        }
+
+        /// Cut binary files are errors; cut or damaged files never panic, hang or allocate
+        /// past what their size allows.
+        #[test]
+        fn damaged_files_are_errors(d in soup(), cut in any::<proptest::sample::Index>(), flips in proptest::collection::vec((any::<proptest::sample::Index>(), any::<u8>()), 1..4)) {
+            for enc in ENCODINGS {
+                let mut out = Vec::new();
+                write_ply(&mut out, &d, enc).unwrap();
+                let n = cut.index(out.len());
+                let cut_result = parse_ply(&out[..n], "cut.ply");
+                // A binary body has an exact size; an ASCII one cut inside its last number
+                // can still be a valid file.
+                if enc != PlyEncoding::Ascii {
+                    prop_assert!(cut_result.is_err());
+                }
+                let mut bad = out.clone();
+                for (at, b) in &flips {
+                    let i = at.index(bad.len());
+                    bad[i] = *b;
+                }
+                let _ = parse_ply(&bad, "bad.ply");
+            }
+        }
+    }
+}
