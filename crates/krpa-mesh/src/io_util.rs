@@ -77,21 +77,27 @@ pub fn remove_temporary_files() -> usize {
     n
 }
 
-/// The file that writing `path` replaces: `path` itself, or the final target of a
-/// symlink.
+/// The file that writing `path` replaces: `path` itself, or the final target of a chain
+/// of symlinks (relative targets resolved against the link's folder; the target need not
+/// exist yet, as `echo > link` creates it).
 fn resolve_output(path: &Path) -> Result<PathBuf, MeshError> {
-    match std::fs::symlink_metadata(path) {
-        Ok(m) if m.file_type().is_symlink() => std::fs::canonicalize(path).map_err(|e| {
-            MeshError::io(
-                path,
-                &std::io::Error::new(
-                    e.kind(),
-                    format!("the symlink's target cannot be written ({e})"),
-                ),
-            )
-        }),
-        _ => Ok(path.to_path_buf()),
+    let mut p = path.to_path_buf();
+    for _ in 0..40 {
+        match std::fs::symlink_metadata(&p) {
+            Ok(m) if m.file_type().is_symlink() => {
+                let to = std::fs::read_link(&p).map_err(|e| MeshError::io(path, &e))?;
+                p = match p.parent() {
+                    Some(dir) if to.is_relative() => dir.join(to),
+                    _ => to,
+                };
+            }
+            _ => return Ok(p),
+        }
     }
+    Err(MeshError::io(
+        path,
+        &std::io::Error::other("too many levels of symbolic links"),
+    ))
 }
 
 /// Streams a file to `path` through a temporary sibling: `body` writes into a buffered
@@ -289,6 +295,16 @@ pub(crate) struct TextOut<W: Write> {
 
 const CHUNK: usize = 1 << 18;
 
+/// Appends a formatted float, without the `.0` of integral values.
+#[inline]
+fn push_number(buf: &mut Vec<u8>, s: &[u8]) {
+    let s = match s {
+        [head @ .., b'.', b'0'] => head,
+        _ => s,
+    };
+    buf.extend_from_slice(s);
+}
+
 impl<W: Write> TextOut<W> {
     pub(crate) fn new(w: W, precision: Precision) -> Self {
         TextOut {
@@ -320,29 +336,31 @@ impl<W: Write> TextOut<W> {
     /// `NaN`, `inf`, `-inf`).
     #[inline]
     pub(crate) fn float(&mut self, x: f64) -> std::io::Result<()> {
-        let s = match self.precision {
-            Precision::Shortest => self.f.format(x),
+        match self.precision {
+            Precision::Shortest => self.float_shortest(x),
             Precision::F32 => {
                 let y = x as f32;
                 if y.is_finite() && (y != 0.0 || x == 0.0) {
-                    self.f.format(y)
+                    let s = self.f.format_finite(y).as_bytes();
+                    push_number(&mut self.buf, s);
+                    Ok(())
                 } else {
                     // Out of f32's range: the f64, shortest.
-                    self.f.format(x)
+                    self.float_shortest(x)
                 }
             }
-        };
-        let s = s.strip_suffix(".0").unwrap_or(s);
-        self.buf.extend_from_slice(s.as_bytes());
-        Ok(())
+        }
     }
 
     /// A float with [`Precision::Shortest`] whatever the writer's precision.
     #[inline]
     pub(crate) fn float_shortest(&mut self, x: f64) -> std::io::Result<()> {
-        let s = self.f.format(x);
-        let s = s.strip_suffix(".0").unwrap_or(s);
-        self.buf.extend_from_slice(s.as_bytes());
+        let s = if x.is_finite() {
+            self.f.format_finite(x)
+        } else {
+            self.f.format(x)
+        };
+        push_number(&mut self.buf, s.as_bytes());
         Ok(())
     }
 
