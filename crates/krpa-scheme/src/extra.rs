@@ -176,6 +176,43 @@ impl DooSabin {
         }
         out.extend((0..n).map(|i| Self::weight(n, i)));
     }
+
+    /// The corner weights of an `n`-gon (`n >= 1`) split into a constant and a first
+    /// harmonic, `[own, mean, harmonic]`: with `theta_i = 2 pi i / n`,
+    /// `alpha_i = [i = 0] own + mean + harmonic cos(theta_i)`, that is `own = 1/4`,
+    /// `mean = 3 / (4n)`, `harmonic = 1 / (2n)` (from `alpha_0 = (n + 5) / (4n)` and
+    /// `alpha_i = (3 + 2 cos theta_i) / (4n)`). Since
+    /// `cos(theta_i - theta_k) = cos theta_i cos theta_k + sin theta_i sin theta_k`, the corner
+    /// point `k` is `own p_k + mean sum p_i + harmonic (cos theta_k C + sin theta_k S)` with
+    /// `C = sum cos theta_i p_i` and `S = sum sin theta_i p_i` (see
+    /// [`harmonic`](Self::harmonic)): all `n` corner points of a face in `O(n)` instead of
+    /// `O(n^2)`.
+    ///
+    /// ```
+    /// use krpa_scheme::DooSabin;
+    /// let n = 7;
+    /// let [own, mean, harmonic] = DooSabin::corner_harmonics(n);
+    /// for i in 0..n {
+    ///     let a = if i == 0 { own } else { 0.0 } + mean + harmonic * DooSabin::harmonic(n, i).0;
+    ///     assert!((a - DooSabin::weight(n, i)).abs() < 1e-15);
+    /// }
+    /// ```
+    pub fn corner_harmonics(n: usize) -> [f64; 3] {
+        let nf = n.max(1) as f64;
+        [0.25, 3.0 / (4.0 * nf), 1.0 / (2.0 * nf)]
+    }
+
+    /// `(cos theta_i, sin theta_i)` with `theta_i = 2 pi i / n` (`n >= 1`), the first
+    /// harmonic of [`corner_harmonics`](Self::corner_harmonics).
+    ///
+    /// ```
+    /// let (c, s) = krpa_scheme::DooSabin::harmonic(4, 1);
+    /// assert!(c.abs() < 1e-15 && (s - 1.0).abs() < 1e-15);
+    /// ```
+    pub fn harmonic(n: usize, i: usize) -> (f64, f64) {
+        let t = 2.0 * PI * i as f64 / n.max(1) as f64;
+        (t.cos(), t.sin())
+    }
 }
 
 /// The modified butterfly scheme of D. Zorin, P. Schroeder and W. Sweldens (*Interpolating

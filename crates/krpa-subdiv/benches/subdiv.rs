@@ -14,6 +14,12 @@
 //! * `stencil_apply/<mesh>/L<n>`: applying that table to the base positions. Throughput:
 //!   stencils.
 //!
+//! * `hostile/<case>/<n>` (issue 12): inputs that used to take quadratic time, at four sizes
+//!   each so that the slope shows (throughput: elements of the input, so a flat figure
+//!   across sizes is linear): `bowtie_new` (`Refiner::new` on `n` triangles sharing one
+//!   vertex), `revisit_new` (`Refiner::new` on one face visiting vertex 0 `n` times),
+//!   `big_face_doo_sabin` and `big_face_catmark` (one step of an `n`-gon).
+//!
 //! With the `rayon` feature every krpa function runs inside a local pool of one thread
 //! (`krpa`) and of two threads (`krpa_2t`).
 //!
@@ -32,7 +38,6 @@ use ffi_ref::{Boundary, MeshSoup, OsdOptions};
 use krpa_scheme::{Options, SchemeKind};
 use krpa_subdiv::{PrimvarRefiner, Refiner, StencilTable, TopologyDescriptor};
 use std::hint::black_box;
-use std::path::Path;
 
 struct Case {
     soup: MeshSoup,
@@ -274,7 +279,68 @@ fn stencils<M: Measurement>(c: &mut Criterion<M>) {
     }
 }
 
+fn hostile<M: Measurement>(c: &mut Criterion<M>) {
+    let sizes = [8_000u32, 16_000, 32_000, 64_000];
+    let mut g = c.benchmark_group("hostile/bowtie_new");
+    for n in sizes {
+        let fv: Vec<u32> = (0..n).flat_map(|i| [0, 2 * i + 1, 2 * i + 2]).collect();
+        let sizes = vec![3u32; n as usize];
+        let d = TopologyDescriptor::new(2 * n as usize + 1, &sizes, &fv);
+        g.throughput(Throughput::Elements(n as u64));
+        g.bench_function(format!("{n}"), |b| {
+            b.iter(|| black_box(Refiner::new(SchemeKind::Loop, Options::default(), &d)))
+        });
+    }
+    g.finish();
+    let mut g = c.benchmark_group("hostile/revisit_new");
+    for n in sizes.map(|n| n / 2) {
+        let fv: Vec<u32> = (1..=n).flat_map(|i| [0, i]).collect();
+        let size = [fv.len() as u32];
+        let d = TopologyDescriptor::new(n as usize + 1, &size, &fv);
+        g.throughput(Throughput::Elements(n as u64));
+        g.bench_function(format!("{n}"), |b| {
+            b.iter(|| {
+                black_box(Refiner::new(
+                    SchemeKind::CatmullClark,
+                    Options::default(),
+                    &d,
+                ))
+            })
+        });
+    }
+    g.finish();
+    for name in ["big_face_doo_sabin", "big_face_catmark"] {
+        let mut g = c.benchmark_group(format!("hostile/{name}"));
+        for n in sizes.map(|n| n.min(krpa_subdiv::MAX_FACE_SIZE as u32)) {
+            let fv: Vec<u32> = (0..n).collect();
+            let size = [n];
+            let d = TopologyDescriptor::new(n as usize, &size, &fv);
+            let p: Vec<[f64; 3]> = (0..n)
+                .map(|i| {
+                    let t = i as f64 * std::f64::consts::TAU / n as f64;
+                    [t.cos(), t.sin(), 0.0]
+                })
+                .collect();
+            g.throughput(Throughput::Elements(n as u64));
+            g.bench_function(format!("{n}"), |b| {
+                b.iter(|| {
+                    if name == "big_face_doo_sabin" {
+                        black_box(krpa_subdiv::doo_sabin(&d, &p, 1).expect("doo-sabin"));
+                    } else {
+                        let mut r = Refiner::new(SchemeKind::CatmullClark, Options::default(), &d)
+                            .expect("refiner");
+                        r.refine_uniform(1).expect("refine");
+                        black_box(PrimvarRefiner::new(&r).interpolate_all(&p).expect("p"));
+                    }
+                })
+            });
+        }
+        g.finish();
+    }
+}
+
 fn run<M: Measurement>(mut c: Criterion<M>) {
+    hostile(&mut c);
     catmark(&mut c);
     loop_torus(&mut c);
     stencils(&mut c);

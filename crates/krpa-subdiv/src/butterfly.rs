@@ -2,7 +2,7 @@
 
 use krpa_scheme::Butterfly;
 
-use crate::polymesh::{Adjacency, NONE, PolyMesh, SchemeError, check_size, combine, refine_levels};
+use crate::polymesh::{Adjacency, NONE, PolyMesh, SchemeError, combine, refine_levels};
 use crate::{Primvar, TopologyDescriptor};
 
 /// Refines a triangle mesh `levels` times by the modified butterfly scheme of Zorin,
@@ -32,7 +32,11 @@ use crate::{Primvar, TopologyDescriptor};
 /// # Errors
 /// [`SchemeError`] for faces that are not triangles, non-manifold or inconsistently oriented
 /// meshes, interior vertices of valence below 3, tags, or a point count that is not the
-/// vertex count.
+/// vertex count;
+/// [`SchemeError::MemoryBudget`] when a level would need more than
+/// [`DEFAULT_MEMORY_BUDGET`](crate::DEFAULT_MEMORY_BUDGET) bytes of topology (or `levels`
+/// is so large that the levels' bookkeeping alone would), [`SchemeError::NonFinite`] for a
+/// NaN or infinite point.
 ///
 /// ```
 /// use krpa_subdiv::{TopologyDescriptor, butterfly};
@@ -62,7 +66,7 @@ fn step<P: Primvar>(
 ) -> Result<PolyMesh<P>, SchemeError> {
     let nv = adj.num_vertices();
     let ne = adj.num_edges();
-    check_size(level, nv + ne, 12 * adj.num_faces())?;
+    adj.check_size(level, nv + ne, 12 * adj.num_faces())?;
     adj.interior_valence_sum("butterfly")?;
     let valence =
         |v: u32| adj.num_out[v as usize] as usize + usize::from(adj.is_boundary_vertex(v as usize));

@@ -2,7 +2,7 @@
 
 use krpa_scheme::{DooSabin, MidEdge};
 
-use crate::polymesh::{Adjacency, NONE, PolyMesh, SchemeError, check_size, combine, refine_levels};
+use crate::polymesh::{Adjacency, NONE, PolyMesh, SchemeError, combine, refine_levels};
 use crate::{Primvar, TopologyDescriptor};
 
 /// Refines a polygon mesh `levels` times by Doo and Sabin's scheme (D. Doo and M. Sabin,
@@ -25,7 +25,11 @@ use crate::{Primvar, TopologyDescriptor};
 /// [`SchemeError`] for non-manifold or inconsistently oriented meshes, faces of fewer than
 /// three vertices or repeating a vertex, interior vertices of valence 2 (which would give a
 /// face of two vertices; CGAL makes that 2-gon), tags, or a point count that is not the
-/// vertex count.
+/// vertex count;
+/// [`SchemeError::MemoryBudget`] when a level would need more than
+/// [`DEFAULT_MEMORY_BUDGET`](crate::DEFAULT_MEMORY_BUDGET) bytes of topology (or `levels`
+/// is so large that the levels' bookkeeping alone would), [`SchemeError::NonFinite`] for a
+/// NaN or infinite point.
 ///
 /// ```
 /// use krpa_subdiv::{TopologyDescriptor, doo_sabin};
@@ -110,13 +114,17 @@ fn doo_sabin_step<P: Primvar>(
     let num_interior_edges = interior_edges.clone().count();
     let interior_vertices = adj.interior_vertices();
     let vertex_corners = adj.interior_valence_sum(scheme)?;
-    check_size(level, nh, nh + 4 * num_interior_edges + vertex_corners)?;
+    adj.check_size(level, nh, nh + 4 * num_interior_edges + vertex_corners)?;
     let mut pts = Vec::with_capacity(nh);
     let mut weights = Vec::new();
     let mut terms = Vec::new();
     for f in 0..adj.num_faces() {
         let r = adj.face_range(f);
         let n = r.len();
+        if n > HARMONIC_FROM {
+            harmonic_corners(&adj.fv[r], points, &mut pts);
+            continue;
+        }
         DooSabin::corner_weights(n, &mut weights);
         for h in r.clone() {
             terms.clear();
@@ -145,6 +153,40 @@ fn doo_sabin_step<P: Primvar>(
     })
 }
 
+/// Faces above this size get their corner points from [`DooSabin::corner_harmonics`]
+/// (linear in the face size); smaller ones from the direct sums (exact quarters and
+/// sixteenths on quads).
+const HARMONIC_FROM: usize = 16;
+
+/// The Doo-Sabin corner points of one face (vertices `fv`), appended to `out`, in `O(n)`
+/// through the harmonic split of the weights ([`DooSabin::corner_harmonics`]).
+fn harmonic_corners<P: Primvar>(fv: &[u32], points: &[P], out: &mut Vec<P>) {
+    let n = fv.len();
+    let [own, mean, harmonic] = DooSabin::corner_harmonics(n);
+    let Some(&first) = fv.first() else {
+        return;
+    };
+    let mut sum = points[first as usize].clone();
+    sum.clear();
+    let (mut c, mut s) = (sum.clone(), sum.clone());
+    let trig: Vec<(f64, f64)> = (0..n).map(|i| DooSabin::harmonic(n, i)).collect();
+    for (&v, &(cos, sin)) in fv.iter().zip(&trig) {
+        let p = &points[v as usize];
+        sum.add_weighted(p, 1.0);
+        c.add_weighted(p, cos);
+        s.add_weighted(p, sin);
+    }
+    for (&v, &(cos, sin)) in fv.iter().zip(&trig) {
+        let mut q = sum.clone();
+        q.clear();
+        q.add_weighted(&points[v as usize], own);
+        q.add_weighted(&sum, mean);
+        q.add_weighted(&c, harmonic * cos);
+        q.add_weighted(&s, harmonic * sin);
+        out.push(q);
+    }
+}
+
 fn mid_edge_step<P: Primvar>(
     scheme: &'static str,
     adj: &Adjacency,
@@ -154,7 +196,7 @@ fn mid_edge_step<P: Primvar>(
     let ne = adj.num_edges();
     let interior_vertices = adj.interior_vertices();
     let vertex_corners = adj.interior_valence_sum(scheme)?;
-    check_size(level, ne, adj.fv.len() + vertex_corners)?;
+    adj.check_size(level, ne, adj.fv.len() + vertex_corners)?;
     let [wa, wb] = MidEdge::EDGE;
     let pts: Vec<P> = adj
         .edge_halfedge

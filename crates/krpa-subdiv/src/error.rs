@@ -77,6 +77,27 @@ pub enum SubdivError {
         /// Index of the tag.
         index: usize,
     },
+    /// A negative sharpness value. OpenSubdiv treats it as smooth; krpa takes it for a
+    /// mistake in the input. (`+inf` and every value from 10 up are accepted: infinitely
+    /// sharp, as OpenSubdiv's `Sdc::Crease::IsInfinite`.)
+    #[error("{what} {index}: sharpness {sharpness} is negative")]
+    NegativeSharpness {
+        /// "crease" or "corner".
+        what: &'static str,
+        /// Index of the tag.
+        index: usize,
+        /// The value given.
+        sharpness: f32,
+    },
+    /// A primvar value (a position, a UV, ...) that is NaN or infinite: subdivision would
+    /// spread it over every vertex it touches.
+    #[error("level {level}, vertex {vertex}: the value is NaN or infinite")]
+    NonFinite {
+        /// The level the values belong to (0: the base mesh).
+        level: usize,
+        /// The vertex.
+        vertex: usize,
+    },
     /// A hole on a face out of range.
     #[error("hole {hole}: face {face} is out of range (0..{num_faces})")]
     HoleOutOfRange {

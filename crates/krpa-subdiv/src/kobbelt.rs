@@ -2,7 +2,7 @@
 
 use krpa_scheme::Kobbelt;
 
-use crate::polymesh::{Adjacency, NONE, PolyMesh, SchemeError, check_size, combine, refine_levels};
+use crate::polymesh::{Adjacency, NONE, PolyMesh, SchemeError, combine, refine_levels};
 use crate::{Primvar, TopologyDescriptor};
 
 /// Refines a regular quad net `levels` times by Kobbelt's interpolatory scheme (L. Kobbelt,
@@ -33,7 +33,11 @@ use crate::{Primvar, TopologyDescriptor};
 /// # Errors
 /// [`SchemeError::Extraordinary`] at another valence, [`SchemeError::NotQuad`] for other
 /// polygons, and the other [`SchemeError`]s for non-manifold or inconsistently oriented
-/// meshes, tags, or a point count that is not the vertex count.
+/// meshes, tags, or a point count that is not the vertex count;
+/// [`SchemeError::MemoryBudget`] when a level would need more than
+/// [`DEFAULT_MEMORY_BUDGET`](crate::DEFAULT_MEMORY_BUDGET) bytes of topology (or `levels`
+/// is so large that the levels' bookkeeping alone would), [`SchemeError::NonFinite`] for a
+/// NaN or infinite point.
 ///
 /// ```
 /// use krpa_subdiv::{TopologyDescriptor, kobbelt};
@@ -92,7 +96,7 @@ fn step<P: Primvar>(
     let nv = adj.num_vertices();
     let ne = adj.num_edges();
     let nf = adj.num_faces();
-    check_size(level, nv + ne + nf, 16 * nf)?;
+    adj.check_size(level, nv + ne + nf, 16 * nf)?;
     let mut ring = Vec::new();
     let mut nbrs: Vec<Vec<u32>> = vec![Vec::new(); nv];
     for v in 0..nv {

@@ -364,7 +364,10 @@ impl Level {
             face_offsets.push(at as u32);
         }
         let nf = d.face_sizes.len();
-        // Edges in order of discovery, bucketed by their lower vertex.
+        // Edges in order of discovery. The corners are bucketed by their edge's lower
+        // vertex (a counting sort) and each bucket sorted by the upper vertex, so that the
+        // corners of one vertex pair form a run: O(n log n) even when one vertex has many
+        // edges (a vertex shared by many fans, a face revisiting a vertex).
         let mut bucket_off = vec![0u32; nv + 1];
         for f in 0..nf {
             let r = range(&face_offsets, f);
@@ -377,8 +380,42 @@ impl Level {
         for i in 0..nv {
             bucket_off[i + 1] += bucket_off[i];
         }
-        let mut bucket_fill = vec![0u32; nv];
+        // (upper vertex, corner) per corner, bucketed by the lower vertex.
         let mut slots = vec![(0u32, 0u32); expected];
+        {
+            let mut fill = bucket_off[..nv].to_vec();
+            for f in 0..nf {
+                let r = range(&face_offsets, f);
+                let base = r.start;
+                let fv = &d.face_vertices[r];
+                let n = fv.len();
+                for j in 0..n {
+                    let (a, b) = (fv[j], fv[if j + 1 == n { 0 } else { j + 1 }]);
+                    let (lo, hi) = if a < b { (a, b) } else { (b, a) };
+                    let k = &mut fill[lo as usize];
+                    slots[*k as usize] = (hi, (base + j) as u32);
+                    *k += 1;
+                }
+            }
+        }
+        // `run[c]`: the slot that heads the run of corner `c`'s vertex pair.
+        let mut run = vec![0u32; expected];
+        for lo in 0..nv {
+            let b = range(&bucket_off, lo);
+            let bucket = &mut slots[b.clone()];
+            if bucket.len() > 1 {
+                bucket.sort_unstable();
+            }
+            let mut head = b.start;
+            for (i, &(hi, c)) in bucket.iter().enumerate() {
+                if i > 0 && bucket[i - 1].0 != hi {
+                    head = b.start + i;
+                }
+                run[c as usize] = head as u32;
+            }
+        }
+        // The first edge instance of each run (`u32::MAX`: none yet).
+        let mut run_edge = vec![u32::MAX; expected];
         let mut face_edges = vec![0u32; expected];
         let mut edge_verts: Vec<[u32; 2]> = Vec::with_capacity(expected / 2 + 4);
         // As OpenSubdiv's `Vtr::Level::completeTopologyFromFaceVertices`: a degenerate edge
@@ -393,16 +430,11 @@ impl Level {
             let n = fv.len();
             for j in 0..n {
                 let (a, b) = (fv[j], fv[if j + 1 == n { 0 } else { j + 1 }]);
-                let (lo, hi) = if a < b { (a, b) } else { (b, a) };
-                let start = bucket_off[lo as usize] as usize;
-                let fill = bucket_fill[lo as usize] as usize;
+                let head = run[base + j] as usize;
                 let found = if a == b {
                     None
                 } else {
-                    slots[start..start + fill]
-                        .iter()
-                        .find(|s| s.0 == hi)
-                        .map(|s| s.1)
+                    Some(run_edge[head]).filter(|&e| e != u32::MAX)
                 };
                 let e = match found {
                     Some(e) if edge_last_face[e as usize] != f as u32 => {
@@ -418,8 +450,7 @@ impl Level {
                         } else if a == b {
                             non_manifold.push(e);
                         } else {
-                            slots[start + fill] = (hi, e);
-                            bucket_fill[lo as usize] += 1;
+                            run_edge[head] = e;
                         }
                         e
                     }
@@ -427,6 +458,7 @@ impl Level {
                 face_edges[base + j] = e;
             }
         }
+        drop((slots, run, run_edge));
         let mut level = Level {
             num_vertices: nv,
             face_offsets,
@@ -608,14 +640,27 @@ impl Level {
             });
         }
         self.edge_sharpness = vec![0.0; self.num_edges()];
+        // Edges sorted by vertex pair: each crease is a binary search, not a walk around a
+        // vertex of possibly huge valence. Equal pairs keep index order, so the lowest
+        // instance is found, as `find_edge` finds it.
+        let mut by_pair: Vec<(u32, u32, u32)> = Vec::new();
+        if !d.creases.is_empty() {
+            by_pair = (self.edge_verts.iter().enumerate())
+                .map(|(e, &[a, b])| (a.min(b), a.max(b), e as u32))
+                .collect();
+            by_pair.sort_unstable();
+        }
+        let lookup = |a: u32, b: u32| {
+            let key = (a.min(b), a.max(b));
+            let i = by_pair.partition_point(|&(x, y, _)| (x, y) < key);
+            by_pair
+                .get(i)
+                .filter(|&&(x, y, _)| (x, y) == key)
+                .map(|&(_, _, e)| e as usize)
+        };
         for (i, (&[a, b], &s)) in d.creases.iter().zip(d.crease_sharpness).enumerate() {
-            if s.is_nan() {
-                return Err(SubdivError::NanSharpness {
-                    what: "crease",
-                    index: i,
-                });
-            }
-            match self.find_edge(a, b) {
+            check_sharpness("crease", i, s)?;
+            match lookup(a, b) {
                 Some(e) => self.edge_sharpness[e] = s,
                 None => warnings.push(TopologyWarning::CreaseEdgeNotFound {
                     crease: i,
@@ -626,12 +671,7 @@ impl Level {
         }
         self.vert_sharpness = vec![0.0; nv];
         for (i, (&v, &s)) in d.corners.iter().zip(d.corner_sharpness).enumerate() {
-            if s.is_nan() {
-                return Err(SubdivError::NanSharpness {
-                    what: "corner",
-                    index: i,
-                });
-            }
+            check_sharpness("corner", i, s)?;
             if v as usize >= nv {
                 warnings.push(TopologyWarning::CornerOutOfRange {
                     corner: i,
@@ -737,6 +777,23 @@ impl Level {
         });
         self.vert_rules = rules;
     }
+}
+
+/// Rejects a NaN or negative sharpness (tag `index` of kind `what`); `+inf` and every value
+/// from [`SHARPNESS_INFINITE`] up are infinitely sharp, as in OpenSubdiv
+/// (`Sdc::Crease::IsInfinite`: `s >= 10`).
+fn check_sharpness(what: &'static str, index: usize, s: f32) -> Result<(), SubdivError> {
+    if s.is_nan() {
+        return Err(SubdivError::NanSharpness { what, index });
+    }
+    if s < 0.0 {
+        return Err(SubdivError::NegativeSharpness {
+            what,
+            index,
+            sharpness: s,
+        });
+    }
+    Ok(())
 }
 
 /// The face and edge relations a fan walk reads (complete before the vertex relations).

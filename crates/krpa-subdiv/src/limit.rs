@@ -103,7 +103,8 @@ impl PrimvarRefiner<'_> {
     ///
     /// # Errors
     /// [`SubdivError::NoSuchLevel`], or [`SubdivError::BufferLength`] when a buffer does
-    /// not have one value per vertex of `level`.
+    /// not have one value per vertex of `level`, [`SubdivError::NonFinite`] naming the first
+    /// value of `src` that is NaN or infinite.
     ///
     /// ```
     /// use glam::DVec3;
@@ -147,6 +148,7 @@ impl PrimvarRefiner<'_> {
                 });
             }
         }
+        crate::primvar::check_finite(level, src)?;
         let mut tangents = tangents;
         if let Some((a, b)) = &tangents {
             for (what, len) in [("first tangents", a.len()), ("second tangents", b.len())] {

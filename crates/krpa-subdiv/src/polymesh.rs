@@ -189,6 +189,27 @@ pub enum SchemeError {
         /// "vertices" or "corners".
         what: &'static str,
     },
+    /// The refined mesh would exceed the memory budget
+    /// ([`DEFAULT_MEMORY_BUDGET`](crate::DEFAULT_MEMORY_BUDGET) of topology per level, as
+    /// [`Refiner`](crate::Refiner)'s; also when so many levels are asked for that their
+    /// bookkeeping alone exceeds it).
+    #[error("refining to level {level} needs about {estimated} bytes, over the budget of {budget}")]
+    MemoryBudget {
+        /// The level that would be created.
+        level: usize,
+        /// Estimated bytes.
+        estimated: usize,
+        /// The budget.
+        budget: usize,
+    },
+    /// A point (or other primvar value) that is NaN or infinite.
+    #[error("level {level}, vertex {vertex}: the value is NaN or infinite")]
+    NonFinite {
+        /// The level the points belong to (0: the base mesh).
+        level: usize,
+        /// The vertex.
+        vertex: usize,
+    },
 }
 
 pub(crate) const NONE: u32 = u32::MAX;
@@ -215,6 +236,8 @@ pub(crate) struct Adjacency {
     pub boundary_in: Vec<u32>,
     /// Per vertex: the number of outgoing half-edges (faces around it).
     pub num_out: Vec<u32>,
+    /// The memory budget of the next level, in bytes of topology.
+    pub budget: usize,
 }
 
 impl Adjacency {
@@ -250,6 +273,7 @@ impl Adjacency {
         let mut face = Vec::with_capacity(expected);
         offsets.push(0);
         let mut start = 0usize;
+        let mut seen = vec![0u32; nv];
         for (f, &n) in d.face_sizes.iter().enumerate() {
             let n = n as usize;
             match face_size {
@@ -269,11 +293,12 @@ impl Adjacency {
                 }
                 _ => {}
             }
-            let corners = &d.face_vertices[start..start + n];
-            for (c, &v) in corners.iter().enumerate() {
-                if corners[..c].contains(&v) {
+            // `seen[v]`: the last face (plus one) that used `v`; linear in the face size.
+            for &v in &d.face_vertices[start..start + n] {
+                if seen[v as usize] == f as u32 + 1 {
                     return Err(SchemeError::RepeatedVertex { face: f, vertex: v });
                 }
+                seen[v as usize] = f as u32 + 1;
             }
             start += n;
             offsets.push(start);
@@ -290,6 +315,7 @@ impl Adjacency {
             first_out: vec![NONE; nv],
             boundary_in: vec![NONE; nv],
             num_out: vec![0; nv],
+            budget: crate::DEFAULT_MEMORY_BUDGET,
         };
         let mut directed = std::collections::HashMap::with_capacity(expected);
         for h in 0..expected {
@@ -446,6 +472,37 @@ pub(crate) fn combine<P: crate::Primvar>(points: &[P], terms: &[(u32, f64)]) -> 
     r
 }
 
+impl Adjacency {
+    /// [`check_size`], then the memory budget of a level of `vertices` vertices and
+    /// `corners` face corners, estimated as [`Refiner`](crate::Refiner) estimates its levels
+    /// (at most one edge per corner and one face per three corners).
+    pub(crate) fn check_size(
+        &self,
+        level: usize,
+        vertices: usize,
+        corners: usize,
+    ) -> Result<(), SchemeError> {
+        check_size(level, vertices, corners)?;
+        let estimated = crate::Level::estimate_bytes(vertices, corners, corners / 3, corners);
+        if estimated > self.budget {
+            return Err(SchemeError::MemoryBudget {
+                level,
+                estimated,
+                budget: self.budget,
+            });
+        }
+        Ok(())
+    }
+}
+
+/// The bookkeeping bytes of `levels` levels of `per_level` bytes each, when they exceed
+/// `budget` (so that a request for `usize::MAX` levels of a mesh that does not grow fails at
+/// once instead of running until killed).
+pub(crate) fn levels_over_budget(levels: usize, per_level: usize, budget: usize) -> Option<usize> {
+    let bytes = levels.saturating_mul(per_level);
+    (bytes > budget).then_some(bytes)
+}
+
 pub(crate) fn check_size(level: usize, vertices: usize, corners: usize) -> Result<(), SchemeError> {
     if vertices >= NONE as usize {
         return Err(SchemeError::TooLarge {
@@ -500,7 +557,7 @@ pub(crate) fn base<P: Clone>(d: &TopologyDescriptor<'_>, points: &[P]) -> PolyMe
 /// Every level of a scheme of its own split: the base, then `levels` results of
 /// `step(adjacency, points, level)`, the adjacency of each level validated as
 /// [`Adjacency::new`] validates it (`face_size`, `pinched`) before the step from it.
-pub(crate) fn refine_levels<P: Clone>(
+pub(crate) fn refine_levels<P: crate::Primvar>(
     scheme: &'static str,
     face_size: Option<usize>,
     pinched: bool,
@@ -510,9 +567,25 @@ pub(crate) fn refine_levels<P: Clone>(
     mut step: impl FnMut(&Adjacency, &[P], usize) -> Result<PolyMesh<P>, SchemeError>,
 ) -> Result<Vec<PolyMesh<P>>, SchemeError> {
     let mut adj = Adjacency::new(scheme, base_mesh, points.len(), face_size, pinched)?;
+    let per_level = core::mem::size_of::<PolyMesh<P>>();
+    if let Some(estimated) = levels_over_budget(levels, per_level, adj.budget) {
+        return Err(SchemeError::MemoryBudget {
+            level: levels,
+            estimated,
+            budget: adj.budget,
+        });
+    }
+    let finite = |level: usize, points: &[P]| match points.iter().position(|p| !p.is_finite()) {
+        Some(vertex) => Err(SchemeError::NonFinite { level, vertex }),
+        None => Ok(()),
+    };
+    finite(0, points)?;
     let mut out = vec![base(base_mesh, points)];
     for level in 0..levels {
         let next = step(&adj, &out[level].points, level + 1)?;
+        // Finite points stay finite unless a weighted sum overflows (coordinates near
+        // f64::MAX).
+        finite(level + 1, &next.points)?;
         if level + 1 < levels {
             adj = Adjacency::new(
                 scheme,

@@ -27,6 +27,30 @@ pub trait Primvar: Clone + Send + Sync {
     fn clear(&mut self);
     /// `self += weight * src`.
     fn add_weighted(&mut self, src: &Self, weight: f64);
+    /// Whether every component is finite (neither NaN nor infinite). The entry points that
+    /// take primvars reject values that are not, with [`SubdivError::NonFinite`]. The
+    /// default, for types that cannot tell, is `true`; every [`Linear`] type tells (a value
+    /// is finite exactly when scaling it by zero gives zero).
+    ///
+    /// ```
+    /// use krpa_subdiv::Primvar;
+    /// assert!([1.0_f64, 2.0].is_finite());
+    /// assert!(![1.0_f64, f64::NAN].is_finite());
+    /// assert!(!f32::INFINITY.is_finite());
+    /// ```
+    #[inline]
+    fn is_finite(&self) -> bool {
+        true
+    }
+}
+
+/// [`SubdivError::NonFinite`] for the first value of `values` (of level `level`) that is
+/// not finite.
+pub(crate) fn check_finite<P: Primvar>(level: usize, values: &[P]) -> Result<(), SubdivError> {
+    match values.iter().position(|p| !p.is_finite()) {
+        Some(vertex) => Err(SubdivError::NonFinite { level, vertex }),
+        None => Ok(()),
+    }
 }
 
 impl<T: Linear> Primvar for T {
@@ -37,6 +61,11 @@ impl<T: Linear> Primvar for T {
     #[inline]
     fn add_weighted(&mut self, src: &Self, weight: f64) {
         *self = self.add_scaled(*src, <T::Scalar as Real>::from_f64(weight));
+    }
+    #[inline]
+    fn is_finite(&self) -> bool {
+        // 0 * x is 0 for finite x and NaN for NaN and infinities.
+        self.scale(<T::Scalar as Real>::from_f64(0.0)) == T::zero()
     }
 }
 
@@ -532,7 +561,8 @@ impl<'a> PrimvarRefiner<'a> {
     ///
     /// # Errors
     /// [`SubdivError::NoSuchLevel`] for level 0 or a level not refined,
-    /// [`SubdivError::BufferLength`] when `src` or `dst` does not match the vertex counts.
+    /// [`SubdivError::BufferLength`] when `src` or `dst` does not match the vertex counts,
+    /// [`SubdivError::NonFinite`] naming the first value of `src` that is NaN or infinite.
     ///
     /// ```
     /// # use krpa_subdiv::*; use krpa_scheme::*;
@@ -566,6 +596,7 @@ impl<'a> PrimvarRefiner<'a> {
                 found: dst.len(),
             });
         }
+        check_finite(level - 1, src)?;
         let options = self.refiner.options();
         let r = self.refiner.refinement(level - 1);
         let st = Step {
@@ -614,7 +645,9 @@ impl<'a> PrimvarRefiner<'a> {
     /// The primvars of every level, base first, from the base values.
     ///
     /// # Errors
-    /// [`SubdivError::BufferLength`] when `base` does not match the base vertex count.
+    /// [`SubdivError::BufferLength`] when `base` does not match the base vertex count,
+    /// [`SubdivError::NonFinite`] for a value that is NaN or infinite (in the base, or made
+    /// by overflow in a refined level).
     ///
     /// ```
     /// # use krpa_subdiv::*; use krpa_scheme::*;
@@ -633,6 +666,7 @@ impl<'a> PrimvarRefiner<'a> {
                 found: base.len(),
             });
         }
+        check_finite(0, base)?;
         let mut out = vec![base.to_vec()];
         for l in 1..self.refiner.num_levels() {
             let next = self.interpolate(l, &out[l - 1])?;

@@ -545,6 +545,34 @@ impl Refiner {
     /// assert_eq!(r.level(3).num_faces(), 64);
     /// ```
     pub fn refine_uniform(&mut self, levels: usize) -> Result<(), SubdivError> {
+        // No level is smaller than the newest one: asking for more levels than the budget
+        // can hold even at that size (`usize::MAX` levels of an empty mesh) fails at once.
+        let more = levels.saturating_add(1).saturating_sub(self.num_levels());
+        if more > 0 {
+            let newest = match (&self.tail, self.levels.last()) {
+                (Some(t), _) => {
+                    let nc = t.verts.len();
+                    Level::estimate_bytes(t.num_vertices, 0, nc / t.size.max(1), nc)
+                }
+                (None, Some(l)) => Level::estimate_bytes(
+                    l.num_vertices(),
+                    l.num_edges(),
+                    l.num_faces(),
+                    l.num_face_vertices(),
+                ),
+                (None, None) => 0,
+            };
+            let per_level = core::mem::size_of::<Level>() + core::mem::size_of::<Refinement>();
+            if let Some(estimated) =
+                crate::polymesh::levels_over_budget(more, per_level + newest, self.budget)
+            {
+                return Err(SubdivError::MemoryBudget {
+                    level: levels,
+                    estimated,
+                    budget: self.budget,
+                });
+            }
+        }
         while self.num_levels() <= levels {
             self.refine_once()?;
         }

@@ -2,7 +2,7 @@
 
 use krpa_scheme::Sqrt3;
 
-use crate::polymesh::{Adjacency, NONE, PolyMesh, SchemeError, check_size, combine, refine_levels};
+use crate::polymesh::{Adjacency, NONE, PolyMesh, SchemeError, combine, refine_levels};
 use crate::{Primvar, TopologyDescriptor};
 
 /// Refines a triangle mesh `levels` times by Kobbelt's sqrt(3) scheme (L. Kobbelt,
@@ -26,7 +26,11 @@ use crate::{Primvar, TopologyDescriptor};
 ///
 /// # Errors
 /// [`SchemeError`] for faces that are not triangles, non-manifold or inconsistently
-/// oriented meshes, tags, or a point count that is not the vertex count.
+/// oriented meshes, tags, or a point count that is not the vertex count;
+/// [`SchemeError::MemoryBudget`] when a level would need more than
+/// [`DEFAULT_MEMORY_BUDGET`](crate::DEFAULT_MEMORY_BUDGET) bytes of topology (or `levels`
+/// is so large that the levels' bookkeeping alone would), [`SchemeError::NonFinite`] for a
+/// NaN or infinite point.
 ///
 /// ```
 /// use krpa_subdiv::{TopologyDescriptor, sqrt3};
@@ -87,7 +91,7 @@ fn step<P: Primvar>(
         first_new.push(count as u32);
         count += if boundary_he[f] != NONE { 2 } else { 1 };
     }
-    check_size(level, count, 3 * (3 * nf + adj.num_edges()))?;
+    adj.check_size(level, count, 3 * (3 * nf + adj.num_edges()))?;
     let mut pts: Vec<P> = Vec::with_capacity(count);
     let mut ring = Vec::new();
     let mut terms: Vec<(u32, f64)> = Vec::new();
@@ -194,6 +198,9 @@ pub fn sqrt3_limit<P: Primvar>(mesh: &PolyMesh<P>) -> Result<Vec<P>, SchemeError
         Some(3),
         false,
     )?;
+    if let Some(vertex) = mesh.points.iter().position(|p| !p.is_finite()) {
+        return Err(SchemeError::NonFinite { level: 0, vertex });
+    }
     let mut ring = Vec::new();
     let mut terms = Vec::new();
     let mut out = Vec::with_capacity(mesh.points.len());

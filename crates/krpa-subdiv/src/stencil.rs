@@ -265,7 +265,8 @@ impl StencilTable {
     ///
     /// # Errors
     /// [`SubdivError::BufferLength`] when `base` does not hold one value per base vertex or
-    /// `out` one per stencil.
+    /// `out` one per stencil, [`SubdivError::NonFinite`] naming the first base value that is
+    /// NaN or infinite.
     ///
     /// ```
     /// # use krpa_subdiv::*; use krpa_scheme::*;
@@ -291,6 +292,7 @@ impl StencilTable {
                 found: out.len(),
             });
         }
+        crate::primvar::check_finite(0, base)?;
         let (all_offsets, indices, weights) =
             (&self.offsets[..], &self.indices[..], &self.weights[..]);
         crate::par::for_chunks(out, |start, chunk| {
