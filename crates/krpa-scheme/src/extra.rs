@@ -246,6 +246,17 @@ impl Butterfly {
     /// assert_eq!(2.0 * a + 2.0 * b + 4.0 * c, 1.0);
     /// ```
     pub const REGULAR: [f64; 3] = [0.5, 0.125, -0.0625];
+
+    /// The share of each extraordinary end's stencil in an edge point with `ends` (1 or 2)
+    /// extraordinary ends: the stencils are averaged, `1 / ends`.
+    ///
+    /// ```
+    /// assert_eq!(krpa_scheme::Butterfly::end_share(2), 0.5);
+    /// assert_eq!(krpa_scheme::Butterfly::end_share(1), 1.0);
+    /// ```
+    pub fn end_share(ends: usize) -> f64 {
+        1.0 / ends.max(1) as f64
+    }
     /// Weight of the extraordinary vertex itself in its stencil.
     ///
     /// ```
@@ -343,6 +354,19 @@ impl Kobbelt {
     pub fn four_point() -> [f64; 4] {
         [-Self::W, 0.5 + Self::W, 0.5 + Self::W, -Self::W]
     }
+
+    /// Where a grid line ends (a boundary), the missing point beyond `p` (seen from its
+    /// neighbour `q` on the line) is the linear extrapolation `2 p - q`: the weights
+    /// `[on p, on q]`. A line through such virtual points keeps reproducing linear
+    /// functions (Kobbelt 1996, section 4, the boundary rule).
+    ///
+    /// ```
+    /// let [a, b] = krpa_scheme::Kobbelt::EXTRAPOLATION;
+    /// // The virtual point of 1 seen from 0 on the line x: 2.
+    /// assert_eq!(a * 1.0 + b * 0.0, 2.0);
+    /// assert_eq!(a + b, 1.0);
+    /// ```
+    pub const EXTRAPOLATION: [f64; 2] = [2.0, -1.0];
 }
 
 #[cfg(test)]

@@ -115,7 +115,7 @@ fn step<P: Primvar>(
                     .into_iter()
                     .filter(|&(v, _)| valence(v) != 6 && !boundary(v))
                     .collect();
-                let scale = 1.0 / ends.len() as f64;
+                let scale = Butterfly::end_share(ends.len());
                 for (v, out) in ends {
                     adj.outgoing(v as usize, &mut ring);
                     let k = ring.len();

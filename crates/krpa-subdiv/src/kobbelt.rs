@@ -84,7 +84,10 @@ fn behind(nbrs: &[u32], boundary: bool, p: u32, q: u32, terms: &mut Vec<(u32, f6
     };
     match opposite {
         Some(o) => terms.push((o, w)),
-        None => terms.extend_from_slice(&[(p, 2.0 * w), (q, -w)]),
+        None => {
+            let [a, b] = Kobbelt::EXTRAPOLATION;
+            terms.extend_from_slice(&[(p, a * w), (q, b * w)]);
+        }
     }
 }
 
@@ -145,7 +148,8 @@ fn step<P: Primvar>(
             let h = if near == e03 { h30 } else { h12 };
             let t = adj.twin[h as usize];
             if t == NONE {
-                terms.extend_from_slice(&[(near, 2.0 * w), (far, -w)]);
+                let [a, b] = Kobbelt::EXTRAPOLATION;
+                terms.extend_from_slice(&[(near, a * w), (far, b * w)]);
             } else {
                 let beyond = adj.next(adj.next(t));
                 terms.push((adj.edge[beyond as usize], w));

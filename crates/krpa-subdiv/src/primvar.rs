@@ -5,8 +5,8 @@ use crate::{Level, Refinement, Refiner, SubdivError};
 use core::ops::Range;
 use krpa_core::{Linear, Real};
 use krpa_scheme::{
-    Bilinear, CatmullClark, Crease, EdgeNeighborhood, Loop, Mask, Options, Rule, Scheme,
-    SchemeKind, TriangleSubdivision, VertexNeighborhood,
+    Bilinear, CatmullClark, Crease, EdgeNeighborhood, Loop, Mask, Options, Rule,
+    SHARPNESS_INFINITE, Scheme, SchemeKind, TriangleSubdivision, VertexNeighborhood,
 };
 
 /// Data attached to vertices that subdivision interpolates: anything that can be cleared
@@ -161,29 +161,108 @@ struct Scratch {
     sizes: Vec<u32>,
     es: Vec<f32>,
     ces: Vec<f32>,
-    /// Smooth vertex weights by valence (NaN: not computed yet).
-    smooth: Vec<(f64, f64)>,
+    /// Smooth vertex weights `(vertex, edge, face)` by valence (NaN: not computed yet).
+    smooth: Vec<(f64, f64, f64)>,
+    /// Crease vertex weights `(vertex, first end, second end)` by valence (NaN: not yet).
+    crease: Vec<(f64, f64, f64)>,
+    /// Face-point weights by face size (NaN: not computed yet).
+    centroid: Vec<f64>,
+    /// The weights of the fast paths that do not depend on a valence, read once from the
+    /// scheme's masks (`None`: not yet).
+    fixed: Option<Fixed>,
+}
+
+/// The scheme's weights behind the fast paths of one step, taken from its masks: the engine
+/// caches them but writes none of its own.
+#[derive(Clone, Copy)]
+struct Fixed {
+    /// [`Scheme::crease_edge_mask`]: the two ends.
+    crease_edge: [f64; 2],
+    /// [`Scheme::smooth_edge_mask`] of an interior edge between two regular faces: the two
+    /// ends and the two face terms (face centres or opposite corners).
+    smooth_edge: [f64; 2],
+    smooth_edge_faces: [f64; 2],
+    /// [`Scheme::corner_vertex_mask`]: the vertex itself.
+    corner: f64,
 }
 
 impl Scratch {
-    /// The vertex and edge weights of the smooth vertex mask of valence `n`, computed once
-    /// per valence (Loop's beta needs a cosine).
-    fn smooth_weights<S: Scheme>(&mut self, n: usize) -> (f64, f64) {
-        if let Some(&(wv, we)) = self.smooth.get(n)
-            && !wv.is_nan()
+    /// The vertex, edge and face weights of the smooth vertex mask of valence `n`, computed
+    /// once per valence (Loop's beta needs a cosine). The masks of every scheme are the same
+    /// on every edge (and face) of a smooth vertex.
+    fn smooth_weights<S: Scheme>(&mut self, n: usize) -> (f64, f64, f64) {
+        if let Some(&w) = self.smooth.get(n)
+            && !w.0.is_nan()
         {
-            return (wv, we);
+            return w;
         }
         S::smooth_vertex_mask(&VertexNeighborhood::new(n, 0.0, &[], &[]), &mut self.mask);
         let we = self.mask.edge.first().copied().unwrap_or(0.0);
-        let wv = self.mask.vertex[0];
-        if n < 64 {
-            if self.smooth.len() <= n {
-                self.smooth.resize(n + 1, (f64::NAN, 0.0));
-            }
-            self.smooth[n] = (wv, we);
+        let wf = self.mask.face.first().copied().unwrap_or(0.0);
+        let w = (self.mask.vertex[0], we, wf);
+        cache(&mut self.smooth, n, w, (f64::NAN, 0.0, 0.0));
+        w
+    }
+
+    /// The vertex weight and the weights of the two crease ends of the crease vertex mask
+    /// of valence `n` (ends at the first two edges; every scheme's crease mask depends on
+    /// the two ends only, not on where they are in the ring).
+    fn crease_weights<S: Scheme>(&mut self, n: usize) -> (f64, f64, f64) {
+        if let Some(&w) = self.crease.get(n)
+            && !w.0.is_nan()
+        {
+            return w;
         }
-        (wv, we)
+        let n = n.max(2);
+        let sharp = [SHARPNESS_INFINITE; 2];
+        self.es.clear();
+        self.es.resize(n, 0.0);
+        self.es[..2].copy_from_slice(&sharp);
+        let vn = VertexNeighborhood::new(n - 1, 0.0, &self.es, &self.es);
+        S::crease_vertex_mask(&vn, &mut self.mask, [0, 1]);
+        let e = |i: usize| self.mask.edge.get(i).copied().unwrap_or(0.0);
+        let w = (self.mask.vertex[0], e(0), e(1));
+        cache(&mut self.crease, n, w, (f64::NAN, 0.0, 0.0));
+        w
+    }
+
+    /// The face-point weight of each corner of an `n`-gon ([`Scheme::face_vertex_mask`]).
+    fn centroid_weight<S: Scheme>(&mut self, n: usize) -> f64 {
+        if let Some(&w) = self.centroid.get(n)
+            && !w.is_nan()
+        {
+            return w;
+        }
+        S::face_vertex_mask(n, &mut self.mask);
+        let w = self.mask.vertex.first().copied().unwrap_or(0.0);
+        cache(&mut self.centroid, n, w, f64::NAN);
+        w
+    }
+
+    /// The valence-free weights of the fast paths ([`Fixed`]).
+    fn fixed<S: Scheme>(&mut self, options: &Options) -> Fixed {
+        if let Some(f) = self.fixed {
+            return f;
+        }
+        let r = S::REGULAR_FACE_SIZE as u32;
+        let sizes = [r, r];
+        let m = &mut self.mask;
+        S::crease_edge_mask(&EdgeNeighborhood::new(SHARPNESS_INFINITE, &sizes), m);
+        let crease_edge = [m.vertex[0], m.vertex[1]];
+        S::smooth_edge_mask(options, &EdgeNeighborhood::new(0.0, &sizes), m);
+        let smooth_edge = [m.vertex[0], m.vertex[1]];
+        let face = |i: usize| m.face.get(i).copied().unwrap_or(0.0);
+        let smooth_edge_faces = [face(0), face(1)];
+        let es = [SHARPNESS_INFINITE; 2];
+        S::corner_vertex_mask(&VertexNeighborhood::new(1, SHARPNESS_INFINITE, &es, &es), m);
+        let f = Fixed {
+            crease_edge,
+            smooth_edge,
+            smooth_edge_faces,
+            corner: m.vertex[0],
+        };
+        self.fixed = Some(f);
+        f
     }
 
     fn new() -> Self {
@@ -194,7 +273,21 @@ impl Scratch {
             es: Vec::new(),
             ces: Vec::new(),
             smooth: Vec::new(),
+            crease: Vec::new(),
+            centroid: Vec::new(),
+            fixed: None,
         }
+    }
+}
+
+/// Stores `w` at `cache[n]` for small `n` (larger valences and faces are rare and
+/// recomputed).
+fn cache<T: Copy>(cache: &mut Vec<T>, n: usize, w: T, empty: T) {
+    if n < 64 {
+        if cache.len() <= n {
+            cache.resize(n + 1, empty);
+        }
+        cache[n] = w;
     }
 }
 
@@ -278,7 +371,7 @@ fn split3<'a, P>(
 impl Step<'_> {
     fn all<S: Scheme, K: Sink>(&self, sink: &mut K, sc: &mut Scratch) {
         if S::KIND != SchemeKind::Loop {
-            self.face_points(0..self.parent.num_faces(), sink);
+            self.face_points::<S, K>(0..self.parent.num_faces(), sink, sc);
         }
         self.edge_points::<S, K>(0..self.parent.num_edges(), sink, sc);
         self.vertex_points::<S, K>(0..self.parent.num_vertices(), sink, sc);
@@ -314,7 +407,7 @@ impl Step<'_> {
                 let Some(mut sink) = ChunkSink::new(src, &[], fb, out, fb + start) else {
                     return;
                 };
-                self.face_points(start..start + n, &mut sink);
+                self.face_points::<S, _>(start..start + n, &mut sink, &mut Scratch::new());
             });
         }
         let faces: &[P] = df;
@@ -340,12 +433,12 @@ impl Step<'_> {
         );
     }
 
-    fn face_points<K: Sink>(&self, faces: Range<usize>, sink: &mut K) {
+    fn face_points<S: Scheme, K: Sink>(&self, faces: Range<usize>, sink: &mut K, sc: &mut Scratch) {
         let parent = self.parent;
         for f in faces {
             let c = self.bases.1 + f;
             let fv = parent.face_vertices(f);
-            let w = 1.0 / fv.len() as f64;
+            let w = sc.centroid_weight::<S>(fv.len());
             sink.begin(c);
             for &v in fv {
                 sink.parent(c, v as usize, w);
@@ -358,6 +451,7 @@ impl Step<'_> {
         let (options, parent) = (self.options, self.parent);
         let fb = self.bases.1;
         let smooth_tris = options.triangle_subdivision == TriangleSubdivision::Smooth;
+        let fixed = sc.fixed::<S>(options);
         for e in edges {
             let c = self.bases.2 + e;
             let [a, b] = parent.edge_verts[e];
@@ -367,8 +461,8 @@ impl Step<'_> {
             let child_rule = self.child_rules[c];
             sink.begin(c);
             if S::KIND == SchemeKind::Bilinear || (s > 0.0 && child_rule == Rule::Crease) {
-                sink.parent(c, a, 0.5);
-                sink.parent(c, b, 0.5);
+                sink.parent(c, a, fixed.crease_edge[0]);
+                sink.parent(c, b, fixed.crease_edge[1]);
             } else if s <= 0.0 && faces.len() == 2 && S::KIND == SchemeKind::CatmullClark && {
                 !smooth_tris
                     || faces.iter().all(|&f| {
@@ -376,21 +470,23 @@ impl Step<'_> {
                         parent.face_offsets[f + 1] - parent.face_offsets[f] != 3
                     })
             } {
-                sink.parent(c, a, 0.25);
-                sink.parent(c, b, 0.25);
-                sink.child(c, fb + faces[0] as usize, 0.25);
-                sink.child(c, fb + faces[1] as usize, 0.25);
+                // Catmull-Clark's smooth interior edge: the ends and the face points.
+                sink.parent(c, a, fixed.smooth_edge[0]);
+                sink.parent(c, b, fixed.smooth_edge[1]);
+                sink.child(c, fb + faces[0] as usize, fixed.smooth_edge_faces[0]);
+                sink.child(c, fb + faces[1] as usize, fixed.smooth_edge_faces[1]);
             } else if s <= 0.0 && faces.len() == 2 && S::KIND == SchemeKind::Loop {
-                // Loop's smooth interior edge: 3/8 for the ends, 1/8 for the opposite corners.
-                sink.parent(c, a, 0.375);
-                sink.parent(c, b, 0.375);
+                // Loop's smooth interior edge: the ends and the opposite corners.
+                sink.parent(c, a, fixed.smooth_edge[0]);
+                sink.parent(c, b, fixed.smooth_edge[1]);
                 let base = parent.edge_face_offsets[e] as usize;
                 for i in 0..2 {
                     let f = faces[i] as usize;
                     let s0 = parent.face_offsets[f] as usize;
                     let n = parent.face_offsets[f + 1] as usize - s0;
                     let k = parent.edge_face_local[base + i] as usize;
-                    sink.parent(c, parent.face_verts[s0 + opposite(k, n)] as usize, 0.125);
+                    let w = fixed.smooth_edge_faces[i];
+                    sink.parent(c, parent.face_verts[s0 + opposite(k, n)] as usize, w);
                 }
             } else {
                 let mask = &mut sc.mask;
@@ -429,6 +525,7 @@ impl Step<'_> {
     ) {
         let (options, parent) = (self.options, self.parent);
         let fb = self.bases.1;
+        let fixed = sc.fixed::<S>(options);
         for v in verts {
             let c = self.bases.0 + v;
             let pr = parent.vert_rules[v];
@@ -437,33 +534,29 @@ impl Step<'_> {
             let faces = parent.vertex_faces(v);
             sink.begin(c);
             if S::KIND == SchemeKind::Bilinear || (pr == Rule::Corner && cr == Rule::Corner) {
-                sink.parent(c, v, 1.0);
+                sink.parent(c, v, fixed.corner);
             } else if matches!(pr, Rule::Smooth | Rule::Dart) {
-                let n = faces.len();
-                let nf = n as f64;
-                if S::KIND == SchemeKind::Loop {
-                    let (wv, we) = sc.smooth_weights::<S>(n);
-                    for &e in edges {
-                        sink.parent(c, other_end(parent, e as usize, v), we);
-                    }
-                    sink.parent(c, v, wv);
-                } else {
-                    let w = 1.0 / (nf * nf);
+                let (wv, we, wf) = sc.smooth_weights::<S>(faces.len());
+                if S::KIND != SchemeKind::Loop {
                     for &f in faces {
-                        sink.child(c, fb + f as usize, w);
+                        sink.child(c, fb + f as usize, wf);
                     }
-                    for &e in edges {
-                        sink.parent(c, other_end(parent, e as usize, v), w);
-                    }
-                    sink.parent(c, v, (nf - 2.0) / nf);
                 }
+                for &e in edges {
+                    sink.parent(c, other_end(parent, e as usize, v), we);
+                }
+                sink.parent(c, v, wv);
             } else if pr == Rule::Crease && cr == Rule::Crease {
+                let (wv, w0, w1) = sc.crease_weights::<S>(edges.len());
+                let mut end = 0;
                 for &e in edges {
                     if parent.edge_sharpness[e as usize] > 0.0 {
-                        sink.parent(c, other_end(parent, e as usize, v), 0.125);
+                        let w = if end == 0 { w0 } else { w1 };
+                        sink.parent(c, other_end(parent, e as usize, v), w);
+                        end += 1;
                     }
                 }
-                sink.parent(c, v, 0.75);
+                sink.parent(c, v, wv);
             } else {
                 sc.es.clear();
                 sc.es
@@ -673,5 +766,120 @@ impl<'a> PrimvarRefiner<'a> {
             out.push(next);
         }
         Ok(out)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    //! The engine takes every weight from the scheme: a scheme that differs from
+    //! Catmull-Clark in one mask only changes exactly the points that mask makes.
+    use super::*;
+    use crate::TopologyDescriptor;
+    use krpa_scheme::Split;
+
+    /// Catmull-Clark with its crease masks changed: crease edge points at 1/3 of the edge,
+    /// crease vertex points `(1/2, 1/4, 1/4)` (the quadratic-like rule) instead of
+    /// `(3/4, 1/8, 1/8)`.
+    #[derive(Clone, Copy, Debug, Default)]
+    struct OtherCrease;
+
+    impl Scheme for OtherCrease {
+        const KIND: SchemeKind = SchemeKind::CatmullClark;
+        const SPLIT: Split = Split::ToQuads;
+        const REGULAR_FACE_SIZE: usize = 4;
+        const REGULAR_VALENCE: usize = 4;
+        fn smooth_edge_mask(o: &Options, e: &EdgeNeighborhood<'_>, m: &mut Mask) {
+            CatmullClark::smooth_edge_mask(o, e, m)
+        }
+        fn crease_edge_mask(_e: &EdgeNeighborhood<'_>, m: &mut Mask) {
+            m.reset(2, 0, 0, false);
+            m.vertex.copy_from_slice(&[2.0 / 3.0, 1.0 / 3.0]);
+        }
+        fn crease_vertex_mask(v: &VertexNeighborhood<'_>, m: &mut Mask, ends: [usize; 2]) {
+            m.reset(1, v.num_edges(), 0, false);
+            m.vertex[0] = 0.5;
+            m.edge[ends[0]] = 0.25;
+            m.edge[ends[1]] = 0.25;
+        }
+        fn smooth_vertex_mask(v: &VertexNeighborhood<'_>, m: &mut Mask) {
+            CatmullClark::smooth_vertex_mask(v, m)
+        }
+        fn smooth_limit_mask(v: &VertexNeighborhood<'_>, m: &mut Mask) {
+            CatmullClark::smooth_limit_mask(v, m)
+        }
+        fn crease_limit_mask(v: &VertexNeighborhood<'_>, m: &mut Mask, ends: [usize; 2]) {
+            CatmullClark::crease_limit_mask(v, m, ends)
+        }
+        fn smooth_tangent_masks(v: &VertexNeighborhood<'_>, t1: &mut Mask, t2: &mut Mask) {
+            CatmullClark::smooth_tangent_masks(v, t1, t2)
+        }
+        fn crease_tangent_masks(
+            v: &VertexNeighborhood<'_>,
+            t1: &mut Mask,
+            t2: &mut Mask,
+            ends: [usize; 2],
+        ) {
+            CatmullClark::crease_tangent_masks(v, t1, t2, ends)
+        }
+        fn corner_tangent_masks(v: &VertexNeighborhood<'_>, t1: &mut Mask, t2: &mut Mask) {
+            CatmullClark::corner_tangent_masks(v, t1, t2)
+        }
+    }
+
+    /// One step of `S` over the refinement of `r` from level 0.
+    fn step<S: Scheme>(r: &Refiner, p: &[f64]) -> Vec<f64> {
+        let options = r.options();
+        let rf = r.refinement(0);
+        let st = Step {
+            options: &options,
+            crease: Crease::new(options),
+            parent: r.level(0),
+            child_rules: r.vertex_rules(1),
+            r: rf,
+            bases: bases(rf),
+        };
+        let mut out = vec![0.0; r.num_vertices(1)];
+        st.interpolate::<S, f64>(p, &mut out);
+        out
+    }
+
+    #[test]
+    fn changing_a_crease_mask_changes_the_refined_points() {
+        // A 3x1 strip of quads (open: its boundary is infinitely sharp) with the scalar
+        // primvar x + 10 y: boundary edge points and boundary vertex points follow the
+        // crease masks, interior ones the smooth masks.
+        let fv = [0, 1, 5, 4, 1, 2, 6, 5, 2, 3, 7, 6];
+        let d = TopologyDescriptor::new(8, &[4; 3], &fv);
+        let mut r = Refiner::new(SchemeKind::CatmullClark, Options::default(), &d).unwrap();
+        r.refine_uniform(1).unwrap();
+        let p: Vec<f64> = (0..8)
+            .map(|i| (i % 4) as f64 + 10.0 * (i / 4) as f64)
+            .collect();
+        let cc = step::<CatmullClark>(&r, &p);
+        // The engine's own result is Catmull-Clark's.
+        assert_eq!(cc, PrimvarRefiner::new(&r).interpolate(1, &p).unwrap());
+        let other = step::<OtherCrease>(&r, &p);
+        let (rf, l0) = (r.refinement(0), r.level(0));
+        // Vertex 1 on the boundary: crease neighbours 0 and 2.
+        let v1 = rf.vertex_child_vertex(1);
+        assert_eq!(cc[v1], 0.75 * p[1] + 0.125 * (p[0] + p[2]));
+        assert_eq!(other[v1], 0.5 * p[1] + 0.25 * (p[0] + p[2]));
+        // A boundary edge (its child edges stay sharp): the crease edge mask.
+        let e = l0.find_edge(1, 2).unwrap();
+        let c = rf.edge_child_vertex(e);
+        let [a, b] = l0.edge_vertices(e);
+        assert_eq!(cc[c], 0.5 * (p[a as usize] + p[b as usize]));
+        assert_eq!(
+            other[c],
+            2.0 / 3.0 * p[a as usize] + 1.0 / 3.0 * p[b as usize]
+        );
+        // Face points and the interior edges are the smooth rules, unchanged.
+        for f in 0..3 {
+            let c = rf.face_child_vertex(f).unwrap();
+            assert_eq!(cc[c], other[c]);
+        }
+        let e = l0.find_edge(1, 5).unwrap();
+        let c = rf.edge_child_vertex(e);
+        assert_eq!(cc[c], other[c]);
     }
 }
