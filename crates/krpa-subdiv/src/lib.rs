@@ -65,6 +65,7 @@ mod primvar;
 mod refine;
 mod sqrt3;
 mod stencil;
+mod surface;
 mod warning;
 
 pub use butterfly::butterfly;
@@ -85,6 +86,7 @@ pub use primvar::{Primvar, PrimvarRefiner};
 pub use refine::{DEFAULT_MEMORY_BUDGET, Faces, Refinement, Refiner, VertexOrder, refine};
 pub use sqrt3::{sqrt3, sqrt3_limit};
 pub use stencil::StencilTable;
+pub use surface::{EvalError, LimitPoint, LimitSurface};
 pub use warning::TopologyWarning;
 
 /// The most vertices a face may have: 65535, OpenSubdiv's `Vtr::VALENCE_LIMIT`. The corner

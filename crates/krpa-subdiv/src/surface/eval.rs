@@ -1,0 +1,798 @@
+//! Exact evaluation of the Catmull-Clark limit surface at (face, u, v).
+
+use crate::{Level, PrimvarRefiner, Refiner, SubdivError, TopologyDescriptor};
+use krpa_basis::{bspline_matrix, matrix_weights};
+use krpa_scheme::{Options, Rule, SHARPNESS_INFINITE, SchemeKind};
+
+type P3 = [f64; 3];
+
+/// The most local refinement steps of one evaluation. A point `2^-MAX_DEPTH` from an
+/// irregular vertex (about `1e-18` of the face) takes that vertex's limit.
+const MAX_DEPTH: usize = 60;
+
+/// The limit surface and its derivatives at one `(face, u, v)`: `du = dP/du`,
+/// `duu = d2P/du2`, `duv = d2P/du dv`, `dvv = d2P/dv2`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LimitPoint {
+    /// Position.
+    pub position: P3,
+    /// First partial derivative along `u`.
+    pub du: P3,
+    /// First partial derivative along `v`.
+    pub dv: P3,
+    /// Second partial derivative along `u`.
+    pub duu: P3,
+    /// Mixed second partial derivative.
+    pub duv: P3,
+    /// Second partial derivative along `v`.
+    pub dvv: P3,
+}
+
+impl LimitPoint {
+    /// The unit normal `du x dv / |du x dv|` (zero where the tangents are parallel or zero,
+    /// as at an extraordinary vertex; see [`LimitSurface::evaluate`]).
+    ///
+    /// ```
+    /// let p = krpa_subdiv::LimitPoint { du: [2.0, 0.0, 0.0], dv: [0.0, 3.0, 0.0], ..Default::default() };
+    /// assert_eq!(p.normal(), [0.0, 0.0, 1.0]);
+    /// ```
+    pub fn normal(&self) -> P3 {
+        let [a, b] = [self.du, self.dv];
+        let n = [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ];
+        let l = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+        if l > 0.0 && l.is_finite() {
+            n.map(|x| x / l)
+        } else {
+            [0.0; 3]
+        }
+    }
+}
+
+/// What can go wrong evaluating a limit surface; each variant names the face.
+///
+/// ```
+/// use krpa_subdiv::EvalError;
+/// let e = EvalError::FaceOutOfRange { face: 7, faces: 6 };
+/// assert!(e.to_string().contains("face 7"));
+/// ```
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum EvalError {
+    /// A face index at or above the number of base faces.
+    #[error("face {face} is out of range (the mesh has {faces} faces)")]
+    FaceOutOfRange {
+        /// The face given.
+        face: usize,
+        /// The number of base faces.
+        faces: usize,
+    },
+    /// `(u, v)` outside the unit square, or not finite.
+    #[error("face {face}: (u, v) = ({u}, {v}) is outside the unit square")]
+    ParameterOutOfRange {
+        /// The face.
+        face: usize,
+        /// The `u` given.
+        u: f64,
+        /// The `v` given.
+        v: f64,
+    },
+    /// The face is tagged as a hole.
+    #[error("face {face} is a hole")]
+    Hole {
+        /// The face.
+        face: usize,
+    },
+    /// The face has no limit surface (a boundary face under boundary interpolation `none`).
+    #[error("face {face} has no limit surface (boundary interpolation none)")]
+    NoLimit {
+        /// The face.
+        face: usize,
+    },
+    /// The face or scheme is not supported by the evaluator yet.
+    #[error("face {face}: {what} is not supported by the limit evaluator")]
+    Unsupported {
+        /// The face (0 for a scheme-wide limitation).
+        face: usize,
+        /// What is missing.
+        what: &'static str,
+    },
+    /// The number of points differs from the number of base vertices.
+    #[error("{found} points were given for {expected} vertices")]
+    PointCount {
+        /// Base vertices.
+        expected: usize,
+        /// Points given.
+        found: usize,
+    },
+    /// A point is not finite.
+    #[error("point {index} is not finite")]
+    NonFinite {
+        /// Its index.
+        index: usize,
+    },
+    /// The topology was rejected.
+    #[error(transparent)]
+    Subdiv(#[from] SubdivError),
+    /// An inconsistency in the local refinement (a krpa bug).
+    #[error("internal error: {what}")]
+    Internal {
+        /// What was inconsistent.
+        what: &'static str,
+    },
+}
+
+/// The Catmull-Clark limit surface of a base mesh, evaluated exactly at `(face, u, v)`
+/// (see the [module docs](self)).
+///
+/// ```
+/// use krpa_scheme::{Options, SchemeKind};
+/// use krpa_subdiv::{LimitSurface, TopologyDescriptor};
+/// // A 4 x 4 grid of quads over 5 x 5 points on the plane z = x + 2 y.
+/// let mut fv = Vec::new();
+/// for j in 0..4u32 { for i in 0..4u32 { let a = 5 * j + i; fv.extend([a, a + 1, a + 6, a + 5]); } }
+/// let p: Vec<[f64; 3]> = (0..25).map(|k| { let (x, y) = ((k % 5) as f64, (k / 5) as f64); [x, y, x + 2.0 * y] }).collect();
+/// let d = TopologyDescriptor::new(25, &[4; 16], &fv);
+/// let s = LimitSurface::new(SchemeKind::CatmullClark, Options::default(), &d, &p).unwrap();
+/// // Face 5 (second row, second column) is regular: the B-spline reproduces the plane.
+/// let q = s.evaluate(5, 0.25, 0.5).unwrap();
+/// assert!((q.position[0] - 1.25).abs() < 1e-14 && (q.position[1] - 1.5).abs() < 1e-14);
+/// assert!((q.du[2] - 1.0).abs() < 1e-13 && (q.dv[2] - 2.0).abs() < 1e-13);
+/// ```
+#[derive(Debug)]
+pub struct LimitSurface {
+    refiner: Refiner,
+    points: Vec<P3>,
+    holes: Vec<bool>,
+}
+
+/// The current piece: a quad of a level, the face corner at the piece's `(0, 0)`, and the
+/// affine map from the piece's `(s, t)` to the base face's `(u, v)`:
+/// `(u, v) = origin + jac (s, t)`.
+#[derive(Clone, Copy, Debug)]
+struct Piece {
+    face: usize,
+    rotation: usize,
+    jac: [[f64; 2]; 2],
+}
+
+impl LimitSurface {
+    /// The limit surface of `descriptor` under `scheme` and `options` with base points
+    /// `points` (one per vertex).
+    ///
+    /// # Errors
+    /// [`EvalError::Unsupported`] for schemes other than Catmull-Clark,
+    /// [`EvalError::PointCount`], [`EvalError::NonFinite`], and the topology's
+    /// [`SubdivError`]s.
+    ///
+    /// ```
+    /// use krpa_scheme::{Options, SchemeKind};
+    /// use krpa_subdiv::{EvalError, LimitSurface, TopologyDescriptor};
+    /// let d = TopologyDescriptor::new(4, &[4], &[0, 1, 2, 3]);
+    /// let e = LimitSurface::new(SchemeKind::CatmullClark, Options::default(), &d, &[[0.0; 3]; 3]).unwrap_err();
+    /// assert_eq!(e, EvalError::PointCount { expected: 4, found: 3 });
+    /// ```
+    pub fn new(
+        scheme: SchemeKind,
+        options: Options,
+        descriptor: &TopologyDescriptor<'_>,
+        points: &[P3],
+    ) -> Result<Self, EvalError> {
+        if scheme != SchemeKind::CatmullClark {
+            return Err(EvalError::Unsupported {
+                face: 0,
+                what: "a scheme other than Catmull-Clark",
+            });
+        }
+        let refiner = Refiner::new(scheme, options, descriptor)?;
+        let n = refiner.level(0).num_vertices();
+        if points.len() != n {
+            return Err(EvalError::PointCount {
+                expected: n,
+                found: points.len(),
+            });
+        }
+        if let Some(index) = points.iter().position(|p| p.iter().any(|x| !x.is_finite())) {
+            return Err(EvalError::NonFinite { index });
+        }
+        let mut holes = vec![false; refiner.level(0).num_faces()];
+        for &h in descriptor.holes {
+            if let Some(x) = holes.get_mut(h as usize) {
+                *x = true;
+            }
+        }
+        Ok(Self {
+            refiner,
+            points: points.to_vec(),
+            holes,
+        })
+    }
+
+    /// The number of base faces.
+    ///
+    /// ```
+    /// # use krpa_scheme::{Options, SchemeKind}; use krpa_subdiv::*;
+    /// let d = TopologyDescriptor::new(4, &[4], &[0, 1, 2, 3]);
+    /// let s = LimitSurface::new(SchemeKind::CatmullClark, Options::default(), &d, &[[0.0; 3]; 4]).unwrap();
+    /// assert_eq!(s.num_faces(), 1);
+    /// ```
+    pub fn num_faces(&self) -> usize {
+        self.refiner.level(0).num_faces()
+    }
+
+    /// Whether base face `face` has a limit surface (it exists, is not a hole and not a
+    /// boundary face under boundary interpolation none).
+    ///
+    /// ```
+    /// # use krpa_scheme::{BoundaryInterpolation, Options, SchemeKind}; use krpa_subdiv::*;
+    /// let d = TopologyDescriptor::new(4, &[4], &[0, 1, 2, 3]);
+    /// let o = Options::default().with_boundary(BoundaryInterpolation::None);
+    /// let s = LimitSurface::new(SchemeKind::CatmullClark, o, &d, &[[0.0; 3]; 4]).unwrap();
+    /// assert!(!s.has_limit(0) && !s.has_limit(1));
+    /// ```
+    pub fn has_limit(&self, face: usize) -> bool {
+        self.check_face(face).is_ok()
+    }
+
+    fn check_face(&self, face: usize) -> Result<(), EvalError> {
+        let l = self.refiner.level(0);
+        if face >= l.num_faces() {
+            return Err(EvalError::FaceOutOfRange {
+                face,
+                faces: l.num_faces(),
+            });
+        }
+        if self.holes[face] {
+            return Err(EvalError::Hole { face });
+        }
+        if l.is_face_hole(face) {
+            return Err(EvalError::NoLimit { face });
+        }
+        if l.face_vertices(face).len() != 4 {
+            return Err(EvalError::Unsupported {
+                face,
+                what: "a face that is not a quad",
+            });
+        }
+        Ok(())
+    }
+
+    /// The limit surface at `(u, v)` of base face `face` (`u`, `v` in `[0, 1]`), with its
+    /// first and second partial derivatives.
+    ///
+    /// At an extraordinary vertex (a corner of the face with `(u, v)` at it; likewise at a
+    /// crease end or a corner of more than one face) the position is exact and the
+    /// derivatives are returned as zero: the parametric derivatives there are zero for
+    /// valence 3 and unbounded above 4 (they scale as `(2 lambda)^k` with `lambda` the
+    /// subdominant eigenvalue, see [`SubdivisionMatrix`](crate::SubdivisionMatrix)).
+    ///
+    /// # Errors
+    /// [`EvalError::FaceOutOfRange`], [`EvalError::ParameterOutOfRange`],
+    /// [`EvalError::Hole`], [`EvalError::NoLimit`], [`EvalError::Unsupported`] for a
+    /// non-quad face.
+    ///
+    /// ```
+    /// # use krpa_scheme::{Options, SchemeKind}; use krpa_subdiv::*;
+    /// let d = TopologyDescriptor::new(4, &[4], &[0, 1, 2, 3]);
+    /// let p = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0]];
+    /// let s = LimitSurface::new(SchemeKind::CatmullClark, Options::default(), &d, &p).unwrap();
+    /// assert!(matches!(s.evaluate(0, 1.5, 0.0), Err(EvalError::ParameterOutOfRange { face: 0, .. })));
+    /// assert!(matches!(s.evaluate(3, 0.5, 0.5), Err(EvalError::FaceOutOfRange { face: 3, faces: 1 })));
+    /// // A single quad with edge-only boundaries: the corners are smooth boundary points.
+    /// let c = s.evaluate(0, 0.5, 0.5).unwrap();
+    /// assert!((c.position[0] - 0.5).abs() < 1e-14 && (c.position[1] - 0.5).abs() < 1e-14);
+    /// ```
+    pub fn evaluate(&self, face: usize, u: f64, v: f64) -> Result<LimitPoint, EvalError> {
+        self.check_face(face)?;
+        if !(0.0..=1.0).contains(&u) || !(0.0..=1.0).contains(&v) {
+            return Err(EvalError::ParameterOutOfRange { face, u, v });
+        }
+        let base = self.refiner.level(0);
+        let mut piece = Piece {
+            face,
+            rotation: 0,
+            jac: [[1.0, 0.0], [0.0, 1.0]],
+        };
+        let (mut s, mut t) = (u, v);
+        // Level 0 is evaluated in place; deeper levels live in a local refiner.
+        if let Some(q) = regular_patch(base, &self.points, piece, s, t) {
+            return Ok(q);
+        }
+        let mut local = extract(&self.refiner, base, &self.points, piece)?;
+        piece.face = local.face;
+        for _ in 0..MAX_DEPTH {
+            let lev = local.refiner.level(0);
+            if let Some(q) = corner_limit(&local.refiner, &local.points, piece, s, t, false)? {
+                return Ok(q);
+            }
+            if let Some(q) = regular_patch(lev, &local.points, piece, s, t) {
+                return Ok(q);
+            }
+            // Refine once and descend into the quadrant holding (s, t).
+            let mut r = local.refiner;
+            r.refine_uniform(1)?;
+            let pts = PrimvarRefiner::new(&r).interpolate(1, &local.points)?;
+            let (k, s2, t2, jc) = quadrant(s, t);
+            let lev0 = r.level(0);
+            let corners = lev0.face_vertices(piece.face);
+            let fc = (piece.rotation + k) % 4;
+            let start: usize = (0..piece.face).map(|f| lev0.face_vertices(f).len()).sum();
+            let child = r
+                .refinement(0)
+                .face_child_faces(piece.face, start, corners.len())
+                .nth(fc)
+                .ok_or(EvalError::Internal {
+                    what: "no child face",
+                })?;
+            let vc = r.refinement(0).vertex_child_vertex(corners[fc] as usize) as u32;
+            let lev1 = r.level(1);
+            let rotation = lev1
+                .face_vertices(child)
+                .iter()
+                .position(|&x| x == vc)
+                .ok_or(EvalError::Internal {
+                    what: "child face misses its corner",
+                })?;
+            let jac = mul(piece.jac, jc);
+            let next = Piece {
+                face: child,
+                rotation,
+                jac,
+            };
+            s = s2;
+            t = t2;
+            local = extract(&r, lev1, &pts, next)?;
+            piece = Piece {
+                face: local.face,
+                ..next
+            };
+        }
+        // Within 2^-60 of an irregular vertex: its limit.
+        let (k, _, _, _) = quadrant(s, t);
+        let c = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)][k];
+        corner_limit(&local.refiner, &local.points, piece, c.0, c.1, true)?.ok_or(
+            EvalError::Internal {
+                what: "no limit at the last level",
+            },
+        )
+    }
+}
+
+fn mul(a: [[f64; 2]; 2], b: [[f64; 2]; 2]) -> [[f64; 2]; 2] {
+    let mut c = [[0.0; 2]; 2];
+    for i in 0..2 {
+        for j in 0..2 {
+            c[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j];
+        }
+    }
+    c
+}
+
+/// The quadrant of `(s, t)` (the piece corner it lies at), the coordinates in the child
+/// piece, and the Jacobian `d(s, t) / d(s', t')`.
+fn quadrant(s: f64, t: f64) -> (usize, f64, f64, [[f64; 2]; 2]) {
+    match (s >= 0.5, t >= 0.5) {
+        (false, false) => (0, 2.0 * s, 2.0 * t, [[0.5, 0.0], [0.0, 0.5]]),
+        (true, false) => (1, 2.0 * t, 2.0 * (1.0 - s), [[0.0, -0.5], [0.5, 0.0]]),
+        (true, true) => (
+            2,
+            2.0 * (1.0 - s),
+            2.0 * (1.0 - t),
+            [[-0.5, 0.0], [0.0, -0.5]],
+        ),
+        (false, true) => (3, 2.0 * (1.0 - t), 2.0 * s, [[0.0, 0.5], [-0.5, 0.0]]),
+    }
+}
+
+/// A local mesh: the faces within two rings of a piece, as a refiner of its own.
+struct Local {
+    refiner: Refiner,
+    points: Vec<P3>,
+    face: usize,
+}
+
+fn extract(r: &Refiner, lev: &Level, pts: &[P3], piece: Piece) -> Result<Local, EvalError> {
+    let mut faces: Vec<u32> = vec![piece.face as u32];
+    let mut seen_f = std::collections::HashSet::from([piece.face as u32]);
+    let mut ring: Vec<u32> = lev.face_vertices(piece.face).to_vec();
+    for _ in 0..2 {
+        let mut next = Vec::new();
+        for &v in &ring {
+            for &f in lev.vertex_faces(v as usize) {
+                if seen_f.insert(f) {
+                    faces.push(f);
+                    next.extend_from_slice(lev.face_vertices(f as usize));
+                }
+            }
+        }
+        ring = next;
+    }
+    let mut map = std::collections::HashMap::new();
+    let mut local_pts = Vec::new();
+    let mut sizes = Vec::with_capacity(faces.len());
+    let mut fv = Vec::new();
+    for &f in &faces {
+        let vs = lev.face_vertices(f as usize);
+        sizes.push(vs.len() as u32);
+        for &v in vs {
+            let id = *map.entry(v).or_insert_with(|| {
+                local_pts.push(pts[v as usize]);
+                local_pts.len() as u32 - 1
+            });
+            fv.push(id);
+        }
+    }
+    let mut creases = Vec::new();
+    let mut sharp = Vec::new();
+    let mut seen_e = std::collections::HashSet::new();
+    for &f in &faces {
+        for &e in lev.face_edges(f as usize) {
+            let s = lev.edge_sharpness(e as usize);
+            if s > 0.0 && seen_e.insert(e) {
+                let [a, b] = lev.edge_vertices(e as usize);
+                creases.push([map[&a], map[&b]]);
+                sharp.push(s);
+            }
+        }
+    }
+    let mut corners = Vec::new();
+    let mut corner_sharp = Vec::new();
+    for (&v, &id) in &map {
+        let s = lev.vertex_sharpness(v as usize);
+        if s > 0.0 {
+            corners.push(id);
+            corner_sharp.push(s);
+        }
+    }
+    let holes: Vec<u32> = faces
+        .iter()
+        .enumerate()
+        .filter(|&(_, &f)| lev.is_face_hole(f as usize))
+        .map(|(i, _)| i as u32)
+        .collect();
+    let d = TopologyDescriptor::new(local_pts.len(), &sizes, &fv)
+        .with_creases(&creases, &sharp)
+        .with_corners(&corners, &corner_sharp)
+        .with_holes(&holes);
+    // Boundary edges and corners arrive already sharpened; the cut of the local mesh is a
+    // boundary too, which only changes points on the cut.
+    let refiner = Refiner::new(r.scheme(), r.options(), &d)?;
+    Ok(Local {
+        refiner,
+        points: local_pts,
+        face: 0,
+    })
+}
+
+/// The corners of the piece in parameter order (corner 0 at `(0, 0)`, 1 at `(1, 0)`, ...).
+fn piece_corners(lev: &Level, piece: Piece) -> [u32; 4] {
+    let vs = lev.face_vertices(piece.face);
+    core::array::from_fn(|k| vs[(piece.rotation + k) % 4])
+}
+
+/// The other face of edge `(a, b)` than `f`.
+fn across(lev: &Level, a: u32, b: u32, f: usize) -> Option<usize> {
+    let e = lev.find_edge(a, b)?;
+    let fs = lev.edge_faces(e);
+    if fs.len() != 2 {
+        return None;
+    }
+    fs.iter().map(|&x| x as usize).find(|&x| x != f)
+}
+
+/// In quad `g`, the vertices after `v`: `[next, opposite, previous]`.
+fn quad_from(lev: &Level, g: usize, v: u32) -> Option<[u32; 3]> {
+    let vs = lev.face_vertices(g);
+    if vs.len() != 4 {
+        return None;
+    }
+    let i = vs.iter().position(|&x| x == v)?;
+    Some([vs[(i + 1) % 4], vs[(i + 2) % 4], vs[(i + 3) % 4]])
+}
+
+fn sharp(lev: &Level, a: u32, b: u32) -> Option<f32> {
+    lev.find_edge(a, b).map(|e| lev.edge_sharpness(e))
+}
+
+/// The 4 x 4 control points of the piece (`g[i][j]`, `i` along `s`) if its neighbourhood is
+/// regular, with phantom points across infinitely sharp or boundary edges.
+fn regular_net(lev: &Level, pts: &[P3], piece: Piece) -> Option<[[P3; 4]; 4]> {
+    let c = piece_corners(lev, piece);
+    let f = piece.face;
+    let pos: [(i32, i32); 4] = [(1, 1), (2, 1), (2, 2), (1, 2)];
+    let mut g: [[Option<P3>; 4]; 4] = [[None; 4]; 4];
+    let inf = |s: Option<f32>| s.is_some_and(|s| s >= SHARPNESS_INFINITE);
+    // Which sides of the piece are sharp: side k runs from corner k to corner k + 1.
+    let mut side = [false; 4];
+    for k in 0..4 {
+        let s = sharp(lev, c[k], c[(k + 1) % 4])?;
+        if inf(Some(s)) {
+            side[k] = true;
+        } else if s > 0.0 {
+            return None;
+        }
+    }
+    for k in 0..4 {
+        let v = c[k];
+        let (n, p) = (c[(k + 1) % 4], c[(k + 3) % 4]);
+        let vs = lev.vertex_sharpness(v as usize);
+        if vs > 0.0 && (vs < SHARPNESS_INFINITE || lev.vertex_rule(v as usize) != Rule::Corner) {
+            return None;
+        }
+        let (pk, pn, pp) = (pos[k], pos[(k + 1) % 4], pos[(k + 3) % 4]);
+        let dn = (pn.0 - pk.0, pn.1 - pk.1);
+        let dp = (pp.0 - pk.0, pp.1 - pk.1);
+        let at = |a: i32, b: i32| {
+            (
+                (pk.0 + a * dn.0 + b * dp.0) as usize,
+                (pk.1 + a * dn.1 + b * dp.1) as usize,
+            )
+        };
+        let set = |g: &mut [[Option<P3>; 4]; 4], ij: (usize, usize), x: u32| {
+            g[ij.0][ij.1] = Some(pts[x as usize])
+        };
+        set(&mut g, at(0, 0), v);
+        let (sn, sp) = (side[k], side[(k + 3) % 4]);
+        let nf = lev.vertex_faces(v as usize).len();
+        let ne = lev.vertex_edges(v as usize).len();
+        let boundary = lev.is_vertex_boundary(v as usize);
+        match (sn, sp) {
+            (false, false) => {
+                if boundary || nf != 4 || ne != 4 || lev.vertex_rule(v as usize) != Rule::Smooth {
+                    return None;
+                }
+                if lev
+                    .vertex_edges(v as usize)
+                    .iter()
+                    .any(|&e| lev.edge_sharpness(e as usize) != 0.0)
+                {
+                    return None;
+                }
+                let a = across(lev, v, p, f)?;
+                let [x1, x2, x3] = quad_from(lev, a, v)?; // x1 = p, x3 opposite the next side
+                if x1 != p {
+                    return None;
+                }
+                let b = across(lev, v, n, f)?;
+                let [y1, y2, y3] = quad_from(lev, b, v)?; // y3 = n
+                if y3 != n {
+                    return None;
+                }
+                let d = across(lev, v, x3, a)?;
+                let [z1, z2, z3] = quad_from(lev, d, v)?;
+                if z1 != x3 || z3 != y1 {
+                    return None;
+                }
+                set(&mut g, at(-1, 0), x3);
+                set(&mut g, at(-1, 1), x2);
+                set(&mut g, at(0, -1), y1);
+                set(&mut g, at(1, -1), y2);
+                set(&mut g, at(-1, -1), z2);
+            }
+            (true, false) | (false, true) => {
+                // One sharp side at v: a regular crease vertex whose crease runs straight on.
+                if lev.vertex_rule(v as usize) != Rule::Crease {
+                    return None;
+                }
+                let (along, other) = if sn { (n, p) } else { (p, n) };
+                // The face across the smooth side of the piece at v.
+                let a = across(lev, v, other, f)?;
+                let q = quad_from(lev, a, v)?;
+                // Walking from `other`, the quad a is [v, other, diag, out] or reversed.
+                let (diag, out) = if q[0] == other {
+                    (q[1], q[2])
+                } else if q[2] == other {
+                    (q[1], q[0])
+                } else {
+                    return None;
+                };
+                let crease_edges: Vec<u32> = lev
+                    .vertex_edges(v as usize)
+                    .iter()
+                    .copied()
+                    .filter(|&e| lev.edge_sharpness(e as usize) > 0.0)
+                    .collect();
+                if crease_edges.len() != 2
+                    || crease_edges
+                        .iter()
+                        .any(|&e| lev.edge_sharpness(e as usize) < SHARPNESS_INFINITE)
+                {
+                    return None;
+                }
+                let continues = crease_edges.iter().any(|&e| {
+                    let [x, y] = lev.edge_vertices(e as usize);
+                    (x == v && y == out) || (y == v && x == out)
+                });
+                let along_sharp = inf(sharp(lev, v, along));
+                if !continues || !along_sharp || inf(sharp(lev, v, other)) {
+                    return None;
+                }
+                // The smooth side must be a regular fan: on a boundary 2 faces, inside 4
+                // with the far side ignored (the crease decouples it).
+                if boundary && (nf != 2 || ne != 3) || !boundary && (nf != 4 || ne != 4) {
+                    return None;
+                }
+                if sn {
+                    // along = next: out is at (-1, 0), diag at (-1, 1); phantoms at b = -1.
+                    set(&mut g, at(-1, 0), out);
+                    set(&mut g, at(-1, 1), diag);
+                } else {
+                    set(&mut g, at(0, -1), out);
+                    set(&mut g, at(1, -1), diag);
+                }
+            }
+            (true, true) => {
+                // A corner of the mesh: only this face, corner rule.
+                if nf != 1 || lev.vertex_rule(v as usize) != Rule::Corner {
+                    return None;
+                }
+            }
+        }
+    }
+    // Phantom points: reflect across sharp sides, then the corners.
+    let get = |g: &[[Option<P3>; 4]; 4], i: usize, j: usize| g[i][j];
+    let refl = |a: P3, b: P3| -> P3 { core::array::from_fn(|d| 2.0 * a[d] - b[d]) };
+    // Side 0: v = 0 row (j = 0) from j = 1, 2; side 1: i = 3 from i = 2, 1; side 2: j = 3;
+    // side 3: i = 0.
+    for i in 1..3 {
+        if side[0] {
+            g[i][0] = Some(refl(get(&g, i, 1)?, get(&g, i, 2)?));
+        }
+        if side[2] {
+            g[i][3] = Some(refl(get(&g, i, 2)?, get(&g, i, 1)?));
+        }
+    }
+    for j in 1..3 {
+        if side[3] {
+            g[0][j] = Some(refl(get(&g, 1, j)?, get(&g, 2, j)?));
+        }
+        if side[1] {
+            g[3][j] = Some(refl(get(&g, 2, j)?, get(&g, 1, j)?));
+        }
+    }
+    // Corners of the grid: across the sharp side next to them (along the column when the
+    // row side is sharp, else along the row).
+    for (i, j, row_side, di, dj) in [
+        (0usize, 0usize, 0usize, 1i32, 1i32),
+        (3, 0, 0, -1, 1),
+        (3, 3, 2, -1, -1),
+        (0, 3, 2, 1, -1),
+    ] {
+        if g[i][j].is_none() {
+            let (i1, i2) = ((i as i32 + di) as usize, (i as i32 + 2 * di) as usize);
+            let (j1, j2) = ((j as i32 + dj) as usize, (j as i32 + 2 * dj) as usize);
+            g[i][j] = Some(if side[row_side] {
+                refl(get(&g, i, j1)?, get(&g, i, j2)?)
+            } else {
+                refl(get(&g, i1, j)?, get(&g, i2, j)?)
+            });
+        }
+    }
+    let mut out = [[[0.0; 3]; 4]; 4];
+    for i in 0..4 {
+        for j in 0..4 {
+            out[i][j] = g[i][j]?;
+        }
+    }
+    Some(out)
+}
+
+fn regular_patch(lev: &Level, pts: &[P3], piece: Piece, s: f64, t: f64) -> Option<LimitPoint> {
+    let g = regular_net(lev, pts, piece)?;
+    let m = bspline_matrix::<f64>();
+    let (wu, wv) = (matrix_weights(&m, s), matrix_weights(&m, t));
+    let sum = |a: usize, b: usize| -> P3 {
+        let mut acc = [0.0; 3];
+        for i in 0..4 {
+            for j in 0..4 {
+                let w = wu[a][i] * wv[b][j];
+                for d in 0..3 {
+                    acc[d] += w * g[i][j][d];
+                }
+            }
+        }
+        acc
+    };
+    let local = [
+        sum(0, 0),
+        sum(1, 0),
+        sum(0, 1),
+        sum(2, 0),
+        sum(1, 1),
+        sum(0, 2),
+    ];
+    Some(to_base(&local, piece.jac))
+}
+
+/// Derivatives in the piece's `(s, t)` to the base face's `(u, v)`:
+/// `[P_u P_v] = [P_s P_t] J^-1`, `H_uv = J^-T H_st J^-1`.
+fn to_base(l: &[P3; 6], jac: [[f64; 2]; 2]) -> LimitPoint {
+    let det = jac[0][0] * jac[1][1] - jac[0][1] * jac[1][0];
+    let k = [
+        [jac[1][1] / det, -jac[0][1] / det],
+        [-jac[1][0] / det, jac[0][0] / det],
+    ];
+    let comb =
+        |a: P3, x: f64, b: P3, y: f64| -> P3 { core::array::from_fn(|d| a[d] * x + b[d] * y) };
+    // P_u = P_s k00 + P_t k10, P_v = P_s k01 + P_t k11.
+    let du = comb(l[1], k[0][0], l[2], k[1][0]);
+    let dv = comb(l[1], k[0][1], l[2], k[1][1]);
+    let h = |a: usize, b: usize| -> P3 {
+        core::array::from_fn(|d| {
+            let (ss, st, tt) = (l[3][d], l[4][d], l[5][d]);
+            k[0][a] * (ss * k[0][b] + st * k[1][b]) + k[1][a] * (st * k[0][b] + tt * k[1][b])
+        })
+    };
+    LimitPoint {
+        position: l[0],
+        du,
+        dv,
+        duu: h(0, 0),
+        duv: h(0, 1),
+        dvv: h(1, 1),
+    }
+}
+
+/// Whether refining next to `v` reaches regular pieces: a smooth interior vertex of valence
+/// 4, a crease vertex with two faces on a boundary or four inside, a corner of one face.
+fn becomes_regular(lev: &Level, v: usize) -> bool {
+    let nf = lev.vertex_faces(v).len();
+    let boundary = lev.is_vertex_boundary(v);
+    match lev.vertex_rule(v) {
+        Rule::Smooth => !boundary && nf == 4,
+        Rule::Crease => (boundary && nf == 2) || (!boundary && nf == 4),
+        Rule::Corner => nf == 1,
+        Rule::Dart => false,
+    }
+}
+
+/// The limit at a corner of the piece from the vertex's limit mask, when `(s, t)` is that
+/// corner and refinement would never make the piece at it regular: an extraordinary vertex
+/// whose rule has settled (no semi-sharp edges or sharpness at it) with quads around it.
+/// With `force` (the last level, where the piece is `2^-60` of the face) any vertex.
+fn corner_limit(
+    r: &Refiner,
+    pts: &[P3],
+    piece: Piece,
+    s: f64,
+    t: f64,
+    force: bool,
+) -> Result<Option<LimitPoint>, EvalError> {
+    let k = match (s, t) {
+        (0.0, 0.0) => 0,
+        (1.0, 0.0) => 1,
+        (1.0, 1.0) => 2,
+        (0.0, 1.0) => 3,
+        _ => return Ok(None),
+    };
+    let lev = r.level(0);
+    let c = piece_corners(lev, piece);
+    let v = c[k] as usize;
+    if !force {
+        let settled = |x: f32| x == 0.0 || x >= SHARPNESS_INFINITE;
+        if becomes_regular(lev, v)
+            || !settled(lev.vertex_sharpness(v))
+            || lev
+                .vertex_edges(v)
+                .iter()
+                .any(|&e| !settled(lev.edge_sharpness(e as usize)))
+            || lev.vertex_rule(v) == Rule::Dart
+            || (lev.vertex_rule(v) == Rule::Smooth && lev.is_vertex_boundary(v))
+            || lev
+                .vertex_faces(v)
+                .iter()
+                .any(|&f| lev.face_vertices(f as usize).len() != 4)
+        {
+            return Ok(None);
+        }
+    }
+    let n = lev.num_vertices();
+    let mut p = vec![[0.0; 3]; n];
+    PrimvarRefiner::new(r).limit(0, pts, &mut p, None)?;
+    Ok(Some(LimitPoint {
+        position: p[v],
+        ..LimitPoint::default()
+    }))
+}

@@ -1,0 +1,27 @@
+//! The limit surface as a parametric surface over the base faces.
+//!
+//! [`LimitSurface`] evaluates the Catmull-Clark limit surface exactly at any
+//! `(base face, u, v)` of a quad: position, first and second partial derivatives and the
+//! normal. The parameterisation is OpenSubdiv's (and Bfr's) for quads: `u` runs from the
+//! face's corner 0 to corner 1, `v` from corner 0 to corner 3.
+//!
+//! The method is feature-adaptive refinement (Niessner, Loop, Meyer and DeRose,
+//! *Feature-adaptive GPU rendering of Catmull-Clark subdivision surfaces*, TOG 31, 2012): the
+//! face is a bicubic B-spline patch when its 4 x 4 neighbourhood is regular (Catmull and
+//! Clark 1978; the uniform cubic B-spline basis of krpa-basis), also when one or two of its
+//! edges are infinitely sharp or on the boundary with regular crease or corner vertices (the
+//! crease rules are the cubic B-spline's with phantom points `2 P_0 - P_1`). Otherwise the
+//! neighbourhood (two rings of faces) is refined once by the engine, [`Refiner`], and the
+//! quadrant holding `(u, v)` is evaluated in its place, until it is regular. Semi-sharp
+//! creases decay to smooth within `ceil(sharpness)` steps, and a point at distance `d` from
+//! an extraordinary vertex is reached in about `log2(1 / d)` steps; a point exactly at an
+//! irregular vertex takes its limit from the vertex's limit mask (exact for smooth, crease and
+//! corner rules once sharpness has decayed).
+//!
+//! Not built yet: Stam's eigenbasis jump (the extraordinary case is refined instead, which is
+//! exact but costs `log2(1/d)` local refinements), Loop, non-quad faces (Bfr's sub-face
+//! parameterisation).
+
+mod eval;
+
+pub use eval::{EvalError, LimitPoint, LimitSurface};

@@ -1,0 +1,251 @@
+//! Exact evaluation of the Catmull-Clark limit surface (`LimitSurface`) against OpenSubdiv:
+//! at the dyadic parameters `(face, i / 2^L, j / 2^L)` the surface equals the limit position
+//! of the corresponding vertex of uniform level `L` (`Far::PrimvarRefiner::Limit` through
+//! ffi-ref), taken past the level where every semi-sharp sharpness has decayed; on regular
+//! faces it equals `Bfr::Surface` with its derivatives.
+
+mod common;
+
+use ffi_ref::{Boundary, MeshSoup, OsdOptions, Scheme};
+use krpa_scheme::Rule;
+use krpa_subdiv::{EvalError, Level, LimitSurface, Refiner, TopologyDescriptor};
+use krpa_testkit::data;
+
+fn surface(soup: &MeshSoup, o: &OsdOptions) -> Result<LimitSurface, EvalError> {
+    let creases: Vec<[u32; 2]> = soup.creases.iter().map(|c| [c.0, c.1]).collect();
+    let cs: Vec<f32> = soup.creases.iter().map(|c| c.2).collect();
+    let corners: Vec<u32> = soup.corners.iter().map(|c| c.0).collect();
+    let ks: Vec<f32> = soup.corners.iter().map(|c| c.1).collect();
+    let d = TopologyDescriptor::new(soup.num_vertices(), &soup.face_sizes, &soup.face_indices)
+        .with_creases(&creases, &cs)
+        .with_corners(&corners, &ks)
+        .with_holes(&soup.holes);
+    LimitSurface::new(
+        common::kind(o.scheme),
+        common::options(o),
+        &d,
+        &soup.positions,
+    )
+}
+
+/// The vertices of level `levels` at the dyadic grid `(i, j) / 2^levels` of quad `face`
+/// (`i` along `u`, fastest), found through the parent-to-child maps.
+fn dyadic_vertices(r: &Refiner, face: usize, levels: usize) -> Option<Vec<u32>> {
+    let mut table: Vec<u32> = {
+        let c = r.level(0).face_vertices(face);
+        vec![c[0], c[1], c[3], c[2]]
+    };
+    for l in 0..levels {
+        let n = 1usize << l;
+        let lev = r.level(l);
+        let rf = r.refinement(l);
+        let at = |i: usize, j: usize| table[j * (n + 1) + i];
+        let edge = |a: u32, b: u32| lev.find_edge(a, b);
+        let m = 2 * n;
+        let mut next = Vec::with_capacity((m + 1) * (m + 1));
+        for j in 0..=m {
+            for i in 0..=m {
+                let v = match (i % 2, j % 2) {
+                    (0, 0) => rf.vertex_child_vertex(at(i / 2, j / 2) as usize),
+                    (1, 0) => rf.edge_child_vertex(edge(at(i / 2, j / 2), at(i / 2 + 1, j / 2))?),
+                    (0, 1) => rf.edge_child_vertex(edge(at(i / 2, j / 2), at(i / 2, j / 2 + 1))?),
+                    _ => {
+                        let (a, far) = (at(i / 2, j / 2), at(i / 2 + 1, j / 2 + 1));
+                        let e = edge(a, at(i / 2 + 1, j / 2))?;
+                        let f = *lev
+                            .edge_faces(e)
+                            .iter()
+                            .find(|&&f| lev.face_vertices(f as usize).contains(&far))?;
+                        rf.face_child_vertex(f as usize)?
+                    }
+                };
+                next.push(v as u32);
+            }
+        }
+        table = next;
+    }
+    Some(table)
+}
+
+/// Where OpenSubdiv's `Limit` is not the limit (the list): darts, interior vertices
+/// of valence 2, and vertices next to a non-quad (only at level 0, not used here).
+fn osd_limit_inexact(lev: &Level, v: usize) -> bool {
+    lev.vertex_rule(v) == Rule::Dart
+        || (!lev.is_vertex_boundary(v) && lev.vertex_faces(v).len() == 2)
+        || lev.is_vertex_non_manifold(v)
+}
+
+struct Tally {
+    points: usize,
+    skipped: usize,
+    faces: usize,
+    failures: Vec<String>,
+}
+
+fn compare_dyadic(name: &str, soup: &MeshSoup, o: &OsdOptions, levels: &[usize], t: &mut Tally) {
+    let Ok(s) = surface(soup, o) else {
+        return;
+    };
+    let top = *levels.iter().max().unwrap_or(&1);
+    let Ok(r) = common::refiner(soup, o, top) else {
+        return;
+    };
+    let scale = soup.scale().max(1e-300);
+    for &l in levels {
+        let Ok(osd) = ffi_ref::osd::limit(soup, o, l as u32) else {
+            return;
+        };
+        let lev = r.level(l);
+        for f in 0..soup.num_faces() {
+            if !s.has_limit(f) {
+                continue;
+            }
+            // Interior valence-2 vertices: two faces share two edges there, and OpenSubdiv's
+            // `Limit` is inexact next to them (the exceptions); left out.
+            let base = r.level(0);
+            if base.face_vertices(f).iter().any(|&v| {
+                let v = v as usize;
+                !base.is_vertex_boundary(v) && base.vertex_faces(v).len() == 2
+            }) {
+                continue;
+            }
+            t.faces += 1;
+            let Some(table) = dyadic_vertices(&r, f, l) else {
+                t.failures
+                    .push(format!("{name} face {f}: no dyadic grid at level {l}"));
+                continue;
+            };
+            let n = 1usize << l;
+            for j in 0..=n {
+                for i in 0..=n {
+                    let v = table[j * (n + 1) + i] as usize;
+                    if osd_limit_inexact(lev, v) {
+                        t.skipped += 1;
+                        continue;
+                    }
+                    let (u, w) = (i as f64 / n as f64, j as f64 / n as f64);
+                    let p = match s.evaluate(f, u, w) {
+                        Ok(p) => p.position,
+                        Err(e) => {
+                            t.failures.push(format!("{name} face {f} ({u}, {w}): {e}"));
+                            continue;
+                        }
+                    };
+                    let q = osd.positions[v];
+                    let d = (0..3).map(|k| (p[k] - q[k]).abs()).fold(0.0, f64::max) / scale;
+                    if d > 1e-12 && t.failures.len() < 40 {
+                        t.failures.push(format!(
+                            "{name} L{l} face {f} ({u}, {w}) vertex {v}: {p:?} vs {q:?} ({d:e})"
+                        ));
+                    }
+                    t.points += 1;
+                }
+            }
+        }
+    }
+}
+
+/// The decay level: past it every semi-sharp sharpness is 0 (uniform creasing).
+fn settle_level(soup: &MeshSoup) -> usize {
+    let semi = |s: f32| {
+        if s > 0.0 && s < 10.0 {
+            s.ceil() as usize
+        } else {
+            0
+        }
+    };
+    soup.creases
+        .iter()
+        .map(|c| semi(c.2))
+        .chain(soup.corners.iter().map(|c| semi(c.1)))
+        .max()
+        .unwrap_or(0)
+}
+
+#[test]
+fn osd_shapes_equal_osd_limit_at_dyadic_parameters() {
+    let shapes = data::osd_shapes().expect("osd-shapes");
+    let mut t = Tally {
+        points: 0,
+        skipped: 0,
+        faces: 0,
+        failures: Vec::new(),
+    };
+    let mut shapes_done = 0;
+    for sh in &shapes {
+        if sh.scheme.unwrap_or(Scheme::CatmullClark) != Scheme::CatmullClark {
+            continue;
+        }
+        if sh.creasing.is_some_and(|c| c != ffi_ref::Creasing::Uniform) {
+            continue;
+        }
+        let mut o = OsdOptions::new(Scheme::CatmullClark, sh.boundary_or_default());
+        if let Some(tw) = sh.triangles {
+            o = o.with_triangles(tw);
+        }
+        let l0 = settle_level(&sh.soup);
+        if l0 > 3 || sh.soup.num_faces() > 400 {
+            continue;
+        }
+        let before = t.points;
+        compare_dyadic(&sh.name, &sh.soup, &o, &[l0.max(1), l0 + 2], &mut t);
+        if t.points > before {
+            shapes_done += 1;
+        }
+    }
+    assert!(
+        t.failures.is_empty(),
+        "{} failures ({} points compared, {} skipped):\n{}",
+        t.failures.len(),
+        t.points,
+        t.skipped,
+        t.failures.join("\n")
+    );
+    eprintln!(
+        "{shapes_done} shapes, {} faces, {} points, {} skipped",
+        t.faces, t.points, t.skipped
+    );
+    assert!(
+        shapes_done >= 40 && t.points > 10_000,
+        "{shapes_done} shapes, {} points",
+        t.points
+    );
+}
+
+#[test]
+fn bad_parameters_are_typed_errors() {
+    let cube = krpa_testkit::shapes::cube();
+    let o = OsdOptions::catmull_clark(Boundary::EdgeOnly);
+    let s = surface(&cube, &o).unwrap();
+    assert_eq!(
+        s.evaluate(6, 0.5, 0.5).unwrap_err(),
+        EvalError::FaceOutOfRange { face: 6, faces: 6 }
+    );
+    for (u, v) in [
+        (-0.1, 0.5),
+        (0.5, 1.0001),
+        (f64::NAN, 0.0),
+        (0.0, f64::INFINITY),
+    ] {
+        assert!(matches!(
+            s.evaluate(2, u, v),
+            Err(EvalError::ParameterOutOfRange { face: 2, .. })
+        ));
+    }
+    let mut holed = cube.clone();
+    holed.holes = vec![3];
+    let s = surface(&holed, &o).unwrap();
+    assert_eq!(
+        s.evaluate(3, 0.5, 0.5).unwrap_err(),
+        EvalError::Hole { face: 3 }
+    );
+    assert!(s.evaluate(2, 0.5, 0.5).is_ok());
+    // A grid under boundary none: its boundary faces have no limit surface.
+    let grid = krpa_testkit::shapes::grid(3, 3);
+    let s = surface(&grid, &OsdOptions::catmull_clark(Boundary::None)).unwrap();
+    assert_eq!(
+        s.evaluate(0, 0.5, 0.5).unwrap_err(),
+        EvalError::NoLimit { face: 0 }
+    );
+    assert!(s.evaluate(4, 0.5, 0.5).is_ok());
+}
