@@ -249,3 +249,197 @@ fn bad_parameters_are_typed_errors() {
     );
     assert!(s.evaluate(4, 0.5, 0.5).is_ok());
 }
+
+/// A small deterministic sequence in [0, 1) (Weyl), for sample parameters.
+fn weyl(k: usize, a: f64) -> f64 {
+    (k as f64 * a).fract()
+}
+
+fn quad_shapes() -> Vec<(String, MeshSoup, OsdOptions)> {
+    let shapes = data::osd_shapes().expect("osd-shapes");
+    shapes
+        .into_iter()
+        .filter(|sh| sh.scheme.unwrap_or(Scheme::CatmullClark) == Scheme::CatmullClark)
+        .filter(|sh| sh.creasing.is_none_or(|c| c == ffi_ref::Creasing::Uniform))
+        .filter(|sh| sh.soup.num_faces() <= 200)
+        .map(|sh| {
+            let mut o = OsdOptions::new(Scheme::CatmullClark, sh.boundary_or_default());
+            if let Some(tw) = sh.triangles {
+                o = o.with_triangles(tw);
+            }
+            (sh.name, sh.soup, o)
+        })
+        .collect()
+}
+
+/// On regular faces `Bfr::Surface` is the same bicubic patch: points and first derivatives
+/// to 1e-12 of the bounding box. On the other faces Bfr approximates near extraordinary
+/// vertices (its regular patches around them are exact, its irregular ones Gregory-like
+/// approximations); the largest difference there is printed.
+#[test]
+fn regular_faces_equal_bfr() {
+    let (mut regular, mut irregular, mut worst_irregular) = (0, 0, 0.0f64);
+    let mut failures = Vec::new();
+    for (name, soup, o) in quad_shapes() {
+        let Ok(s) = surface(&soup, &o) else { continue };
+        let mut at = Vec::new();
+        for f in 0..soup.num_faces() {
+            if !s.has_limit(f) {
+                continue;
+            }
+            for k in 0..9 {
+                at.push(ffi_ref::Location {
+                    face: f as u32,
+                    u: weyl(k + f, 0.618_033_988_749_895),
+                    v: weyl(k + 3 * f, 0.754_877_666_246_693),
+                });
+            }
+        }
+        let Ok(bfr) = ffi_ref::osd::bfr_eval(&soup, &o, &at) else {
+            continue;
+        };
+        let scale = soup.scale();
+        for (i, l) in at.iter().enumerate() {
+            if !bfr.found[i] {
+                continue;
+            }
+            let p = s.evaluate(l.face as usize, l.u, l.v).unwrap();
+            let d = |a: [f64; 3], b: [f64; 3]| {
+                (0..3).map(|k| (a[k] - b[k]).abs()).fold(0.0, f64::max) / scale
+            };
+            let b = &bfr.points;
+            let e = d(p.position, b.positions[i])
+                .max(d(p.du, b.du[i]))
+                .max(d(p.dv, b.dv[i]));
+            if s.is_regular(l.face as usize) {
+                regular += 1;
+                if e > 1e-12 {
+                    failures.push(format!("{name} face {} ({}, {}): {e:e}", l.face, l.u, l.v));
+                }
+            } else {
+                irregular += 1;
+                worst_irregular = worst_irregular.max(d(p.position, b.positions[i]));
+            }
+        }
+    }
+    eprintln!(
+        "Bfr: {regular} regular points equal; {irregular} irregular, largest position difference {worst_irregular:e}"
+    );
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    assert!(regular > 1000, "{regular}");
+}
+
+fn edge_param(k: usize, tau: f64) -> (f64, f64) {
+    match k {
+        0 => (tau, 0.0),
+        1 => (1.0, tau),
+        2 => (1.0 - tau, 1.0),
+        _ => (0.0, 1.0 - tau),
+    }
+}
+
+/// Position and normal agree across every shared edge (evaluated from both faces; normals
+/// only across smooth edges), derivatives match central differences, and the surface of an
+/// affinely mapped mesh is the mapped surface.
+#[test]
+fn continuity_finite_differences_and_affine_invariance() {
+    let (mut edges, mut fd, mut aff) = (0, 0, 0);
+    let mut failures = Vec::new();
+    for (name, soup, o) in quad_shapes().into_iter().step_by(3) {
+        let Ok(s) = surface(&soup, &o) else { continue };
+        let Ok(r) = common::refiner(&soup, &o, 0) else {
+            continue;
+        };
+        let lev = r.level(0);
+        let scale = soup.scale();
+        let dist =
+            |a: [f64; 3], b: [f64; 3]| (0..3).map(|k| (a[k] - b[k]).abs()).fold(0.0, f64::max);
+        for f in 0..lev.num_faces() {
+            if !s.has_limit(f) {
+                continue;
+            }
+            let fv = lev.face_vertices(f);
+            for k in 0..4 {
+                let (a, b) = (fv[k], fv[(k + 1) % 4]);
+                let Some(e) = lev.find_edge(a, b) else {
+                    continue;
+                };
+                let Some(&g) = lev.edge_faces(e).iter().find(|&&g| g as usize != f) else {
+                    continue;
+                };
+                let g = g as usize;
+                if lev.edge_faces(e).len() != 2 || !s.has_limit(g) {
+                    continue;
+                }
+                let gv = lev.face_vertices(g);
+                let Some(m) = (0..4).find(|&m| gv[m] == b && gv[(m + 1) % 4] == a) else {
+                    continue;
+                };
+                let smooth = lev.edge_sharpness(e) < 10.0;
+                for tau in [0.0, 0.3, 0.5, 0.8] {
+                    let (u1, v1) = edge_param(k, tau);
+                    let (u2, v2) = edge_param(m, 1.0 - tau);
+                    let p = s.evaluate(f, u1, v1).unwrap();
+                    let q = s.evaluate(g, u2, v2).unwrap();
+                    if dist(p.position, q.position) > 1e-12 * scale {
+                        failures.push(format!("{name} faces {f}/{g} edge {k} at {tau}: positions"));
+                    }
+                    let (n1, n2) = (p.normal(), q.normal());
+                    if smooth && n1 != [0.0; 3] && n2 != [0.0; 3] && dist(n1, n2) > 1e-9 {
+                        failures.push(format!(
+                            "{name} faces {f}/{g} edge {k} at {tau}: normals {n1:?} {n2:?}"
+                        ));
+                    }
+                    edges += 1;
+                }
+            }
+            // Central differences at an interior point.
+            let (u, v, h) = (
+                0.3 + 0.4 * weyl(f, 0.618),
+                0.3 + 0.4 * weyl(f, 0.7548),
+                1e-5,
+            );
+            let p = s.evaluate(f, u, v).unwrap();
+            let pu = |du: f64, dv: f64| s.evaluate(f, u + du, v + dv).unwrap();
+            let (a, b, c, d) = (pu(h, 0.0), pu(-h, 0.0), pu(0.0, h), pu(0.0, -h));
+            let diff = |x: [f64; 3], y: [f64; 3]| -> [f64; 3] {
+                core::array::from_fn(|i| (x[i] - y[i]) / (2.0 * h))
+            };
+            let checks = [
+                (p.du, diff(a.position, b.position)),
+                (p.dv, diff(c.position, d.position)),
+                (p.duu, diff(a.du, b.du)),
+                (p.dvv, diff(c.dv, d.dv)),
+                (p.duv, diff(c.du, d.du)),
+            ];
+            for (i, (x, y)) in checks.iter().enumerate() {
+                if dist(*x, *y) > 1e-5 * scale.max(1.0) * 10.0 {
+                    failures.push(format!("{name} face {f}: derivative {i} {x:?} vs {y:?}"));
+                }
+            }
+            fd += 1;
+        }
+        // Affine invariance: x -> A x + t.
+        let map = |p: [f64; 3]| -> [f64; 3] {
+            [
+                2.0 * p[0] + 0.5 * p[1] - p[2] + 1.0,
+                -0.3 * p[0] + 1.5 * p[1] + 0.25 * p[2] - 2.0,
+                0.7 * p[0] - 0.2 * p[1] + 3.0 * p[2] + 0.5,
+            ]
+        };
+        let mut moved = soup.clone();
+        moved.positions.iter_mut().for_each(|p| *p = map(*p));
+        let t = surface(&moved, &o).unwrap();
+        for f in (0..lev.num_faces()).filter(|&f| s.has_limit(f)).take(20) {
+            let (u, v) = (weyl(f + 1, 0.618), weyl(f + 2, 0.7548));
+            let (p, q) = (s.evaluate(f, u, v).unwrap(), t.evaluate(f, u, v).unwrap());
+            if dist(map(p.position), q.position) > 1e-12 * moved.scale() {
+                failures.push(format!("{name} face {f}: not affine invariant"));
+            }
+            aff += 1;
+        }
+    }
+    eprintln!("{edges} edge points, {fd} finite-difference points, {aff} affine points");
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    assert!(edges > 1000 && fd > 200 && aff > 100, "{edges} {fd} {aff}");
+}

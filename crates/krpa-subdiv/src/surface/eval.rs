@@ -236,6 +236,33 @@ impl LimitSurface {
         self.check_face(face).is_ok()
     }
 
+    /// Whether base face `face` is one bicubic B-spline patch (its 4 x 4 neighbourhood is
+    /// regular, with phantom points across infinitely sharp or boundary edges): the faces
+    /// a patch export can hand over as they are. Other faces are evaluated by local
+    /// refinement.
+    ///
+    /// ```
+    /// # use krpa_scheme::{Options, SchemeKind}; use krpa_subdiv::*;
+    /// let p: Vec<[f64; 3]> = (0..8).map(|i| [(i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64]).collect();
+    /// let fv = [0, 2, 3, 1, 4, 5, 7, 6, 0, 1, 5, 4, 2, 6, 7, 3, 0, 4, 6, 2, 1, 3, 7, 5];
+    /// let d = TopologyDescriptor::new(8, &[4; 6], &fv);
+    /// let s = LimitSurface::new(SchemeKind::CatmullClark, Options::default(), &d, &p).unwrap();
+    /// assert!(!s.is_regular(0)); // every corner of a cube has valence 3
+    /// ```
+    pub fn is_regular(&self, face: usize) -> bool {
+        self.check_face(face).is_ok()
+            && regular_net(
+                self.refiner.level(0),
+                &self.points,
+                Piece {
+                    face,
+                    rotation: 0,
+                    jac: [[1.0, 0.0], [0.0, 1.0]],
+                },
+            )
+            .is_some()
+    }
+
     fn check_face(&self, face: usize) -> Result<(), EvalError> {
         let l = self.refiner.level(0);
         if face >= l.num_faces() {
