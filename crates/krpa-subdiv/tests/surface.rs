@@ -6,6 +6,8 @@
 
 mod common;
 
+use proptest::strategy::Strategy;
+
 use ffi_ref::{Boundary, MeshSoup, OsdOptions, Scheme};
 use krpa_scheme::Rule;
 use krpa_subdiv::{EvalError, Level, LimitSurface, Refiner, TopologyDescriptor};
@@ -82,21 +84,29 @@ struct Tally {
     failures: Vec<String>,
 }
 
-fn compare_dyadic(name: &str, soup: &MeshSoup, o: &OsdOptions, levels: &[usize], t: &mut Tally) {
+/// Compares one mesh; returns `false` when krpa or OpenSubdiv rejects it.
+fn compare_dyadic(
+    name: &str,
+    soup: &MeshSoup,
+    o: &OsdOptions,
+    levels: &[usize],
+    step: usize,
+    t: &mut Tally,
+) -> bool {
     let Ok(s) = surface(soup, o) else {
-        return;
+        return false;
     };
     let top = *levels.iter().max().unwrap_or(&1);
     let Ok(r) = common::refiner(soup, o, top) else {
-        return;
+        return false;
     };
     let scale = soup.scale().max(1e-300);
     for &l in levels {
         let Ok(osd) = ffi_ref::osd::limit(soup, o, l as u32) else {
-            return;
+            return false;
         };
         let lev = r.level(l);
-        for f in 0..soup.num_faces() {
+        for f in (0..soup.num_faces()).step_by(step) {
             if !s.has_limit(f) {
                 continue;
             }
@@ -143,6 +153,7 @@ fn compare_dyadic(name: &str, soup: &MeshSoup, o: &OsdOptions, levels: &[usize],
             }
         }
     }
+    true
 }
 
 /// The decay level: past it every semi-sharp sharpness is 0 (uniform creasing).
@@ -188,7 +199,7 @@ fn osd_shapes_equal_osd_limit_at_dyadic_parameters() {
             continue;
         }
         let before = t.points;
-        compare_dyadic(&sh.name, &sh.soup, &o, &[l0.max(1), l0 + 2], &mut t);
+        let _ = compare_dyadic(&sh.name, &sh.soup, &o, &[l0.max(1), l0 + 2], 1, &mut t);
         if t.points > before {
             shapes_done += 1;
         }
@@ -442,4 +453,86 @@ fn continuity_finite_differences_and_affine_invariance() {
     eprintln!("{edges} edge points, {fd} finite-difference points, {aff} affine points");
     assert!(failures.is_empty(), "{}", failures.join("\n"));
     assert!(edges > 1000 && fd > 200 && aff > 100, "{edges} {fd} {aff}");
+}
+
+fn tagged(soup: MeshSoup) -> impl proptest::strategy::Strategy<Value = MeshSoup> {
+    use proptest::prelude::*;
+    let edges = soup.edges();
+    let (ne, nv) = (edges.len(), soup.num_vertices());
+    let sharpness = prop_oneof![Just(0.5f32), Just(1.0), Just(1.5), Just(2.0), Just(10.0)];
+    (
+        proptest::collection::vec((0..ne.max(1), sharpness.clone()), 0..=ne.min(8)),
+        proptest::collection::vec((0..nv.max(1), sharpness), 0..=nv.min(3)),
+    )
+        .prop_map(move |(es, vs)| {
+            let mut s = soup.clone();
+            s.creases = es
+                .iter()
+                .filter(|_| ne > 0)
+                .map(|&(i, x)| (edges[i].0, edges[i].1, x))
+                .collect();
+            s.corners = vs.iter().map(|&(i, x)| (i as u32, x)).collect();
+            s
+        })
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig { cases: 300, ..Default::default() })]
+    /// Random quad meshes (cubes, tori, grids, fans, grids with holes, jittered) with random
+    /// creases and corners (semi-sharp and infinite) under every boundary mode: equal to
+    /// OpenSubdiv's `Limit` at the dyadic parameters of the first level past the decay.
+    #[test]
+    fn random_meshes_equal_osd_limit_at_dyadic_parameters(
+        (soup, boundary) in proptest::prop_oneof![
+            krpa_testkit::strategies::closed_quad_shape(),
+            krpa_testkit::strategies::open_quad_shape(),
+            krpa_testkit::strategies::grid_with_holes(),
+        ]
+        .prop_flat_map(tagged)
+        .prop_flat_map(|s| (proptest::strategy::Just(s), 0usize..3))
+    ) {
+        let b = [Boundary::EdgeOnly, Boundary::EdgeAndCorner, Boundary::None][boundary];
+        let o = OsdOptions::catmull_clark(b);
+        let mut t = Tally { points: 0, skipped: 0, faces: 0, failures: Vec::new() };
+        let l = settle_level(&soup).max(1);
+        proptest::prop_assert!(compare_dyadic("random", &soup, &o, &[l], 1, &mut t), "rejected");
+        proptest::prop_assert!(t.failures.is_empty(), "{}", t.failures.join("\n"));
+        // Every face with a limit was compared at (2^l + 1)^2 points, less the exceptions.
+        proptest::prop_assert!(t.points + t.skipped == t.faces * ((1 << l) + 1) * ((1 << l) + 1));
+    }
+}
+
+/// The production meshes whose semi-sharp creases decay within two levels (Bigguy, Imrod,
+/// Monsterfrog, T-Rex: untagged), every seventh face at level 2. ArmorGuy (sharpness 4),
+/// Bishop, Car and Rook (6 to 7.9) would need OpenSubdiv's `Limit` at levels 5 to 9 of the
+/// whole mesh and are left to the osd-shapes and random meshes, which have the same tags.
+#[test]
+fn production_meshes_equal_osd_limit_at_dyadic_parameters() {
+    let mut t = Tally {
+        points: 0,
+        skipped: 0,
+        faces: 0,
+        failures: Vec::new(),
+    };
+    let mut done = Vec::new();
+    for sh in data::production_meshes().expect("meshes") {
+        if settle_level(&sh.soup) > 2 {
+            continue;
+        }
+        let o = OsdOptions::new(Scheme::CatmullClark, sh.boundary_or_default());
+        let l = settle_level(&sh.soup).max(2);
+        if compare_dyadic(&sh.name, &sh.soup, &o, &[l], 7, &mut t) {
+            done.push(sh.name.clone());
+        }
+    }
+    eprintln!(
+        "{done:?}: {} faces, {} points, {} skipped",
+        t.faces, t.points, t.skipped
+    );
+    assert!(t.failures.is_empty(), "{}", t.failures.join("\n"));
+    assert!(
+        done.len() >= 4 && t.points > 20_000,
+        "{done:?} {}",
+        t.points
+    );
 }
