@@ -536,3 +536,108 @@ fn production_meshes_equal_osd_limit_at_dyadic_parameters() {
         t.points
     );
 }
+
+/// Principal curvatures equal the normal curvature of the surface curves along the principal
+/// directions, measured by second differences of positions. Towards an extraordinary vertex
+/// the curvature scales by `lambda_4 / lambda_2^2` per level (eigenvalues from
+/// `SubdivisionMatrix`): it decays at valence 3 (0.991 per level, so slowly that it first
+/// rises) and grows without bound at valence 5 (1.124 per level). Measured at depths 3 to
+/// 19; deeper, second derivatives lose two bits per level to rounding.
+#[test]
+fn curvature_against_second_differences_and_at_extraordinary_vertices() {
+    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let mut checked = 0;
+    for (name, soup, o) in quad_shapes().into_iter().step_by(4) {
+        let Ok(s) = surface(&soup, &o) else { continue };
+        for f in (0..soup.num_faces()).filter(|&f| s.has_limit(f)).take(12) {
+            let (u, v) = (0.3 + 0.4 * weyl(f, 0.618), 0.3 + 0.4 * weyl(f + 5, 0.7548));
+            let p = s.evaluate(f, u, v).unwrap();
+            let Some(c) = p.curvature() else { continue };
+            assert!(
+                (c.principal[0] * c.principal[1] - c.gaussian).abs()
+                    <= 1e-9 * c.gaussian.abs().max(1.0)
+            );
+            assert!(
+                (c.principal[0] + c.principal[1] - 2.0 * c.mean).abs()
+                    <= 1e-9 * c.mean.abs().max(1.0)
+            );
+            let n = p.normal();
+            for (k, d) in c.principal.iter().zip(c.directions) {
+                // d = a du + b dv.
+                let (e, ff, g) = (dot(p.du, p.du), dot(p.du, p.dv), dot(p.dv, p.dv));
+                let (x, y) = (dot(d, p.du), dot(d, p.dv));
+                let det = e * g - ff * ff;
+                let (a, b) = ((g * x - ff * y) / det, (e * y - ff * x) / det);
+                let h = 1e-4;
+                let at = |t: f64| s.evaluate(f, u + a * t, v + b * t).unwrap().position;
+                let (p0, p1, m1) = (at(0.0), at(h), at(-h));
+                let c2: [f64; 3] =
+                    core::array::from_fn(|i| (p1[i] - 2.0 * p0[i] + m1[i]) / (h * h));
+                let speed2 = (a * a * e + 2.0 * a * b * ff + b * b * g).max(1e-300);
+                let kn = dot(c2, n) / speed2;
+                let tol = 1e-4 * (1.0 + k.abs()) * soup.scale().max(1.0);
+                assert!((kn - k).abs() < tol, "{name} face {f}: {kn} vs {k}");
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 100, "{checked}");
+    // The cube: every corner has valence 3. Along the diagonal towards corner 0 of face 0.
+    let cube = krpa_testkit::shapes::cube();
+    let s = surface(&cube, &OsdOptions::catmull_clark(Boundary::EdgeOnly)).unwrap();
+    let h: Vec<f64> = (3..20)
+        .step_by(2)
+        .map(|k| {
+            let t = 0.5f64.powi(k);
+            let c = s.evaluate(0, t, 0.7 * t).unwrap().curvature().unwrap();
+            c.principal[0].abs().max(c.principal[1].abs())
+        })
+        .collect();
+    eprintln!("valence-3 largest principal curvature towards the corner: {h:?}");
+    let rate = |n: usize| {
+        let ev = krpa_subdiv::SubdivisionMatrix::new(
+            krpa_scheme::SchemeKind::CatmullClark,
+            krpa_subdiv::VertexConfig::Interior { valence: n },
+        )
+        .unwrap()
+        .eigenvalues()
+        .unwrap();
+        (ev[3] / (ev[1] * ev[1])).powi(2)
+    };
+    // Two levels per sample: the ratio tends to (lambda_4 / lambda_2^2)^2 (0.982 at n = 3).
+    let last = h[h.len() - 1] / h[h.len() - 2];
+    assert!(
+        last < 1.0 && (last - rate(3)).abs() < 0.01,
+        "{last} vs {}: {h:?}",
+        rate(3)
+    );
+    // A valence-5 vertex: five quads around a centre (a fan, closed off by a boundary ring
+    // far away); the mean curvature grows towards the centre.
+    let fan = krpa_testkit::shapes::fan(5, true);
+    let mut bumped = fan.clone();
+    for (i, p) in bumped.positions.iter_mut().enumerate() {
+        p[2] += [0.3, -0.2, 0.5, 0.1, -0.4, 0.2, 0.0, 0.3, -0.1, 0.25, 0.15][i % 11];
+    }
+    let s = surface(&bumped, &OsdOptions::catmull_clark(Boundary::EdgeOnly)).unwrap();
+    let centre = (0..bumped.num_faces())
+        .find(|&f| s.has_limit(f))
+        .expect("a face");
+    let h: Vec<f64> = (3..20)
+        .step_by(2)
+        .map(|k| {
+            let t = 0.5f64.powi(k);
+            s.evaluate(centre, t, 0.7 * t)
+                .unwrap()
+                .curvature()
+                .map_or(0.0, |c| c.principal[0].abs().max(c.principal[1].abs()))
+        })
+        .collect();
+    eprintln!("valence-5 largest principal curvature towards the centre: {h:?}");
+    assert!(h.windows(2).all(|w| w[1] > w[0]), "{h:?}");
+    let last = h[h.len() - 1] / h[h.len() - 2];
+    assert!(
+        last > 1.0 && (last - rate(5)).abs() < 0.05,
+        "{last} vs {}: {h:?}",
+        rate(5)
+    );
+}

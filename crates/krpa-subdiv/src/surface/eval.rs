@@ -295,6 +295,12 @@ impl LimitSurface {
     /// valence 3 and unbounded above 4 (they scale as `(2 lambda)^k` with `lambda` the
     /// subdominant eigenvalue, see [`SubdivisionMatrix`](crate::SubdivisionMatrix)).
     ///
+    /// Precision: within `2^-k` of an irregular vertex the point is found at depth `k` of
+    /// the local refinement, where the control points differ by about `2^-k` of the face;
+    /// positions keep full precision, first derivatives lose about `k` bits and second
+    /// derivatives about `2k` bits (past depth 20 the second derivatives are rounding noise).
+    /// Stam's eigenbasis evaluation, which avoids this, is not built.
+    ///
     /// # Errors
     /// [`EvalError::FaceOutOfRange`], [`EvalError::ParameterOutOfRange`],
     /// [`EvalError::Hole`], [`EvalError::NoLimit`], [`EvalError::Unsupported`] for a

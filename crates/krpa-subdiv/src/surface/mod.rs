@@ -22,6 +22,8 @@
 //! exact but costs `log2(1/d)` local refinements), Loop, non-quad faces (Bfr's sub-face
 //! parameterisation).
 
+mod curvature;
 mod eval;
 
+pub use curvature::Curvature;
 pub use eval::{EvalError, LimitPoint, LimitSurface};
