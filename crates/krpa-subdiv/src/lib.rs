@@ -86,7 +86,7 @@ pub use primvar::{Primvar, PrimvarRefiner};
 pub use refine::{DEFAULT_MEMORY_BUDGET, Faces, Refinement, Refiner, VertexOrder, refine};
 pub use sqrt3::{sqrt3, sqrt3_limit};
 pub use stencil::StencilTable;
-pub use surface::{Curvature, EvalError, LimitPoint, LimitSurface};
+pub use surface::{Curvature, EvalError, LimitPoint, LimitSurface, Tessellation};
 pub use warning::TopologyWarning;
 
 /// The most vertices a face may have: 65535, OpenSubdiv's `Vtr::VALENCE_LIMIT`. The corner

@@ -396,7 +396,15 @@ fn continuity_finite_differences_and_affine_invariance() {
                         failures.push(format!("{name} faces {f}/{g} edge {k} at {tau}: positions"));
                     }
                     let (n1, n2) = (p.normal(), q.normal());
-                    if smooth && n1 != [0.0; 3] && n2 != [0.0; 3] && dist(n1, n2) > 1e-9 {
+                    // At a corner or crease vertex the surface has no tangent plane.
+                    let vertex_smooth = !(p.irregular || q.irregular)
+                        || lev.vertex_rule(a as usize) == krpa_scheme::Rule::Smooth;
+                    if smooth
+                        && vertex_smooth
+                        && n1 != [0.0; 3]
+                        && n2 != [0.0; 3]
+                        && dist(n1, n2) > 1e-9
+                    {
                         failures.push(format!(
                             "{name} faces {f}/{g} edge {k} at {tau}: normals {n1:?} {n2:?}"
                         ));
@@ -640,4 +648,53 @@ fn curvature_against_second_differences_and_at_extraordinary_vertices() {
         "{last} vs {}: {h:?}",
         rate(5)
     );
+}
+
+/// Tessellations of closed all-quad inputs are closed 2-manifolds (every edge in exactly
+/// two quads, once each way) with the input's Euler characteristic; every vertex lies on
+/// the surface at its recorded `(face, u, v)`.
+#[test]
+fn tessellations_of_closed_inputs_are_closed_manifolds() {
+    let mut shapes: Vec<(String, MeshSoup)> = quad_shapes()
+        .into_iter()
+        .filter(|(_, s, _)| s.is_closed() && s.face_sizes.iter().all(|&n| n == 4))
+        .map(|(n, s, _)| (n, s))
+        .collect();
+    shapes.push(("cube".into(), krpa_testkit::shapes::cube()));
+    shapes.push(("torus".into(), krpa_testkit::shapes::quad_torus(5, 4)));
+    let mut done = 0;
+    for (name, soup) in shapes {
+        let o = OsdOptions::catmull_clark(Boundary::EdgeOnly);
+        let Ok(s) = surface(&soup, &o) else { continue };
+        if (0..soup.num_faces()).any(|f| !s.has_limit(f)) {
+            continue;
+        }
+        for rate in [1, 3] {
+            let t = s.tessellate(rate).unwrap();
+            let mut edges = std::collections::HashMap::new();
+            for q in &t.quads {
+                for k in 0..4 {
+                    *edges.entry((q[k], q[(k + 1) % 4])).or_insert(0) += 1;
+                }
+            }
+            for (&(a, b), &c) in &edges {
+                assert!(
+                    c == 1 && edges.get(&(b, a)) == Some(&1),
+                    "{name}: edge {a}-{b}"
+                );
+            }
+            let chi = t.positions.len() as i64 - (edges.len() / 2) as i64 + t.quads.len() as i64;
+            let e0 = soup.edges().len() as i64;
+            let chi0 = soup.num_vertices() as i64 - e0 + soup.num_faces() as i64;
+            assert_eq!(chi, chi0, "{name} rate {rate}");
+            for (i, &(f, u, v)) in t.params.iter().enumerate() {
+                assert_eq!(
+                    s.evaluate(f as usize, u, v).unwrap().position,
+                    t.positions[i]
+                );
+            }
+        }
+        done += 1;
+    }
+    assert!(done >= 5, "{done}");
 }

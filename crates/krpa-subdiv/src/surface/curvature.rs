@@ -29,9 +29,8 @@ pub struct Curvature {
 }
 
 impl LimitPoint {
-    /// The curvature at the point, `None` where the tangents are parallel or zero: at an
-    /// extraordinary vertex itself, where [`LimitSurface::evaluate`](super::LimitSurface::evaluate)
-    /// returns zero derivatives.
+    /// The curvature at the point, `None` where the tangents are parallel or zero and at an
+    /// irregular vertex itself ([`LimitPoint::irregular`]).
     ///
     /// Near an extraordinary vertex of valence `n` the curvature behaves as
     /// `(lambda_4 / lambda_2^2)^k` on the `k`-th ring (Peters and Reif, *Subdivision
@@ -50,7 +49,7 @@ impl LimitPoint {
     /// ```
     pub fn curvature(&self) -> Option<Curvature> {
         let n = self.normal();
-        if n == [0.0; 3] {
+        if n == [0.0; 3] || self.irregular {
             return None;
         }
         let (e, f, g) = (

@@ -26,6 +26,11 @@ pub struct LimitPoint {
     pub duv: P3,
     /// Second partial derivative along `v`.
     pub dvv: P3,
+    /// Whether the point is an irregular vertex (extraordinary, a crease end or a corner of
+    /// more than one face): `du` and `dv` are then its limit tangents (OpenSubdiv's tangent
+    /// masks, whose cross product is the limit normal), not parametric derivatives, and the
+    /// second derivatives are zero.
+    pub irregular: bool,
 }
 
 impl LimitPoint {
@@ -263,6 +268,10 @@ impl LimitSurface {
             .is_some()
     }
 
+    pub(crate) fn base(&self) -> &Level {
+        self.refiner.level(0)
+    }
+
     fn check_face(&self, face: usize) -> Result<(), EvalError> {
         let l = self.refiner.level(0);
         if face >= l.num_faces() {
@@ -290,9 +299,9 @@ impl LimitSurface {
     /// first and second partial derivatives.
     ///
     /// At an extraordinary vertex (a corner of the face with `(u, v)` at it; likewise at a
-    /// crease end or a corner of more than one face) the position is exact and the
-    /// derivatives are returned as zero: the parametric derivatives there are zero for
-    /// valence 3 and unbounded above 4 (they scale as `(2 lambda)^k` with `lambda` the
+    /// crease end or a corner of more than one face) the position is exact, `du` and `dv`
+    /// are the vertex's limit tangents and [`LimitPoint::irregular`] is set: the parametric
+    /// derivatives there are zero for valence 3 and unbounded above 4 (they scale as `(2 lambda)^k` with `lambda` the
     /// subdominant eigenvalue, see [`SubdivisionMatrix`](crate::SubdivisionMatrix)).
     ///
     /// Precision: within `2^-k` of an irregular vertex the point is found at depth `k` of
@@ -765,6 +774,7 @@ fn to_base(l: &[P3; 6], jac: [[f64; 2]; 2]) -> LimitPoint {
         duu: h(0, 0),
         duv: h(0, 1),
         dvv: h(1, 1),
+        irregular: false,
     }
 }
 
@@ -822,10 +832,13 @@ fn corner_limit(
         }
     }
     let n = lev.num_vertices();
-    let mut p = vec![[0.0; 3]; n];
-    PrimvarRefiner::new(r).limit(0, pts, &mut p, None)?;
+    let (mut p, mut t1, mut t2) = (vec![[0.0; 3]; n], vec![[0.0; 3]; n], vec![[0.0; 3]; n]);
+    PrimvarRefiner::new(r).limit(0, pts, &mut p, Some((&mut t1, &mut t2)))?;
     Ok(Some(LimitPoint {
         position: p[v],
+        du: t1[v],
+        dv: t2[v],
+        irregular: true,
         ..LimitPoint::default()
     }))
 }

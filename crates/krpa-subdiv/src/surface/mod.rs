@@ -24,6 +24,8 @@
 
 mod curvature;
 mod eval;
+mod tessellate;
 
 pub use curvature::Curvature;
 pub use eval::{EvalError, LimitPoint, LimitSurface};
+pub use tessellate::Tessellation;

@@ -1,0 +1,132 @@
+//! Watertight tessellation of the limit surface.
+
+use super::{EvalError, LimitSurface};
+use std::collections::HashMap;
+
+type P3 = [f64; 3];
+
+/// A quad mesh on the limit surface (see [`LimitSurface::tessellate`]).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Tessellation {
+    /// Vertex positions on the limit surface.
+    pub positions: Vec<P3>,
+    /// Unit normals (zero where the surface has none).
+    pub normals: Vec<P3>,
+    /// Where each vertex came from: `(base face, u, v)`. A vertex shared by several faces
+    /// records the face it was evaluated on.
+    pub params: Vec<(u32, f64, f64)>,
+    /// Quads, counter-clockwise as the base faces.
+    pub quads: Vec<[u32; 4]>,
+}
+
+impl LimitSurface {
+    /// Tessellates every base face that has a limit surface into a `rate x rate` grid of
+    /// quads at `u, v = i / rate`, welded along shared edges and corners: a vertex on an
+    /// edge or at a corner is evaluated once (from the lowest-numbered face that has it) and
+    /// shared by index, so neighbouring faces agree bit for bit and a closed input gives a
+    /// closed 2-manifold with the input's Euler characteristic. Faces without a limit
+    /// (holes, boundary faces under boundary interpolation none) are left out.
+    ///
+    /// # Errors
+    /// [`EvalError::Unsupported`] for `rate` 0 or above 1024, or a face the evaluator does
+    /// not support (not a quad).
+    ///
+    /// ```
+    /// # use krpa_scheme::{Options, SchemeKind}; use krpa_subdiv::*;
+    /// let p: Vec<[f64; 3]> = (0..8).map(|i| [(i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64]).collect();
+    /// let fv = [0, 2, 3, 1, 4, 5, 7, 6, 0, 1, 5, 4, 2, 6, 7, 3, 0, 4, 6, 2, 1, 3, 7, 5];
+    /// let d = TopologyDescriptor::new(8, &[4; 6], &fv);
+    /// let s = LimitSurface::new(SchemeKind::CatmullClark, Options::default(), &d, &p).unwrap();
+    /// let t = s.tessellate(4).unwrap();
+    /// // 8 corners, 12 edges x 3, 6 faces x 9: V - E + F = 2.
+    /// assert_eq!((t.positions.len(), t.quads.len()), (8 + 36 + 54, 96));
+    /// ```
+    pub fn tessellate(&self, rate: usize) -> Result<Tessellation, EvalError> {
+        if rate == 0 || rate > 1024 {
+            return Err(EvalError::Unsupported {
+                face: 0,
+                what: "a tessellation rate outside 1 to 1024",
+            });
+        }
+        let lev = self.base();
+        let n = rate;
+        let mut t = Tessellation::default();
+        let mut corner_ids: HashMap<u32, u32> = HashMap::new();
+        // Per edge (low, high vertex): the first id of its interior points and whether they
+        // run from low to high.
+        let mut edge_ids: HashMap<(u32, u32), (u32, bool)> = HashMap::new();
+        let push = |t: &mut Tessellation, f: usize, u: f64, v: f64| -> Result<u32, EvalError> {
+            let p = self.evaluate(f, u, v)?;
+            t.positions.push(p.position);
+            t.normals.push(p.normal());
+            t.params.push((f as u32, u, v));
+            Ok(t.positions.len() as u32 - 1)
+        };
+        let uv = |i: usize, j: usize| (i as f64 / n as f64, j as f64 / n as f64);
+        for f in 0..lev.num_faces() {
+            if !self.has_limit(f) {
+                continue;
+            }
+            let c = lev.face_vertices(f);
+            let mut grid = vec![0u32; (n + 1) * (n + 1)];
+            let corner_at = [(0, 0), (n, 0), (n, n), (0, n)];
+            for k in 0..4 {
+                let (i, j) = corner_at[k];
+                let id = match corner_ids.get(&c[k]) {
+                    Some(&id) => id,
+                    None => {
+                        let (u, v) = uv(i, j);
+                        let id = push(&mut t, f, u, v)?;
+                        corner_ids.insert(c[k], id);
+                        id
+                    }
+                };
+                grid[j * (n + 1) + i] = id;
+            }
+            // Edge k from corner k to k + 1: grid cell of step s (1..n).
+            let edge_cell = |k: usize, s: usize| match k {
+                0 => (s, 0),
+                1 => (n, s),
+                2 => (n - s, n),
+                _ => (0, n - s),
+            };
+            for k in 0..4 {
+                let (a, b) = (c[k], c[(k + 1) % 4]);
+                let key = (a.min(b), a.max(b));
+                let forward = a < b;
+                let (start, owner_forward) = match edge_ids.get(&key) {
+                    Some(&x) => x,
+                    None => {
+                        let start = t.positions.len() as u32;
+                        for s in 1..n {
+                            let (i, j) = edge_cell(k, s);
+                            let (u, v) = uv(i, j);
+                            push(&mut t, f, u, v)?;
+                        }
+                        edge_ids.insert(key, (start, forward));
+                        (start, forward)
+                    }
+                };
+                for s in 1..n {
+                    let (i, j) = edge_cell(k, s);
+                    let step = if forward == owner_forward { s } else { n - s };
+                    grid[j * (n + 1) + i] = start + step as u32 - 1;
+                }
+            }
+            for j in 1..n {
+                for i in 1..n {
+                    let (u, v) = uv(i, j);
+                    grid[j * (n + 1) + i] = push(&mut t, f, u, v)?;
+                }
+            }
+            for j in 0..n {
+                for i in 0..n {
+                    let at = |i: usize, j: usize| grid[j * (n + 1) + i];
+                    t.quads
+                        .push([at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)]);
+                }
+            }
+        }
+        Ok(t)
+    }
+}
