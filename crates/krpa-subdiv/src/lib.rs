@@ -86,6 +86,8 @@ pub use primvar::{Primvar, PrimvarRefiner};
 pub use refine::{DEFAULT_MEMORY_BUDGET, Faces, Refinement, Refiner, VertexOrder, refine};
 pub use sqrt3::{sqrt3, sqrt3_limit};
 pub use stencil::StencilTable;
+#[cfg(feature = "patch")]
+pub use surface::PatchExport;
 pub use surface::{Curvature, EvalError, LimitPoint, LimitSurface, Tessellation};
 pub use warning::TopologyWarning;
 

@@ -698,3 +698,35 @@ fn tessellations_of_closed_inputs_are_closed_manifolds() {
     }
     assert!(done >= 5, "{done}");
 }
+
+/// The exported patches are the surface: krpa-patch's de Boor evaluation of each exported
+/// `BSplineSurface` equals the evaluator (and so OpenSubdiv), and the irregular list holds
+/// exactly the faces with a limit that are not regular.
+#[test]
+fn patch_export_equals_the_evaluator() {
+    use krpa_patch::ParametricSurface;
+    let mut compared = 0;
+    for (name, soup, o) in quad_shapes() {
+        let Ok(s) = surface(&soup, &o) else { continue };
+        let e = s.regular_patches();
+        let want: Vec<usize> = (0..soup.num_faces())
+            .filter(|&f| s.has_limit(f) && !s.is_regular(f))
+            .collect();
+        assert_eq!(e.irregular, want, "{name}");
+        assert_eq!(
+            e.patches.len() + e.irregular.len(),
+            (0..soup.num_faces()).filter(|&f| s.has_limit(f)).count()
+        );
+        for (f, b) in &e.patches {
+            for k in 0..4 {
+                let (u, v) = (weyl(k + f, 0.618), weyl(k + 2 * f, 0.7548));
+                let p = s.evaluate(*f, u, v).unwrap().position;
+                let q = b.point(u, v);
+                let d = (0..3).map(|i| (p[i] - q[i]).abs()).fold(0.0, f64::max);
+                assert!(d < 1e-13 * soup.scale().max(1.0), "{name} face {f}: {d:e}");
+                compared += 1;
+            }
+        }
+    }
+    assert!(compared > 1000, "{compared}");
+}

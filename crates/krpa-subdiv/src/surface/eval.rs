@@ -157,10 +157,10 @@ pub struct LimitSurface {
 /// affine map from the piece's `(s, t)` to the base face's `(u, v)`:
 /// `(u, v) = origin + jac (s, t)`.
 #[derive(Clone, Copy, Debug)]
-struct Piece {
-    face: usize,
-    rotation: usize,
-    jac: [[f64; 2]; 2],
+pub(crate) struct Piece {
+    pub(crate) face: usize,
+    pub(crate) rotation: usize,
+    pub(crate) jac: [[f64; 2]; 2],
 }
 
 impl LimitSurface {
@@ -270,6 +270,10 @@ impl LimitSurface {
 
     pub(crate) fn base(&self) -> &Level {
         self.refiner.level(0)
+    }
+
+    pub(crate) fn points(&self) -> &[P3] {
+        &self.points
     }
 
     fn check_face(&self, face: usize) -> Result<(), EvalError> {
@@ -540,7 +544,7 @@ fn sharp(lev: &Level, a: u32, b: u32) -> Option<f32> {
 
 /// The 4 x 4 control points of the piece (`g[i][j]`, `i` along `s`) if its neighbourhood is
 /// regular, with phantom points across infinitely sharp or boundary edges.
-fn regular_net(lev: &Level, pts: &[P3], piece: Piece) -> Option<[[P3; 4]; 4]> {
+pub(crate) fn regular_net(lev: &Level, pts: &[P3], piece: Piece) -> Option<[[P3; 4]; 4]> {
     let c = piece_corners(lev, piece);
     let f = piece.face;
     let pos: [(i32, i32); 4] = [(1, 1), (2, 1), (2, 2), (1, 2)];

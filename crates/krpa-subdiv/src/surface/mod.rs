@@ -24,8 +24,12 @@
 
 mod curvature;
 mod eval;
+#[cfg(feature = "patch")]
+mod patches;
 mod tessellate;
 
 pub use curvature::Curvature;
 pub use eval::{EvalError, LimitPoint, LimitSurface};
+#[cfg(feature = "patch")]
+pub use patches::PatchExport;
 pub use tessellate::Tessellation;
