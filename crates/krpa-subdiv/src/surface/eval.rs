@@ -272,6 +272,7 @@ impl LimitSurface {
         self.refiner.level(0)
     }
 
+    #[cfg(feature = "patch")]
     pub(crate) fn points(&self) -> &[P3] {
         &self.points
     }

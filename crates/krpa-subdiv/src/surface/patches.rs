@@ -26,15 +26,20 @@ impl LimitSurface {
     ///
     /// ```
     /// use krpa_patch::ParametricSurface;
-    /// use krpa_scheme::{Options, SchemeKind};
+    /// use krpa_scheme::{BoundaryInterpolation, Options, SchemeKind};
     /// use krpa_subdiv::{LimitSurface, TopologyDescriptor};
     /// let mut fv = Vec::new();
     /// for j in 0..4u32 { for i in 0..4u32 { let a = 5 * j + i; fv.extend([a, a + 1, a + 6, a + 5]); } }
     /// let p: Vec<[f64; 3]> = (0..25).map(|k| [(k % 5) as f64, (k / 5) as f64, ((k * 7) % 3) as f64]).collect();
-    /// let s = LimitSurface::new(SchemeKind::CatmullClark, Options::default(), &TopologyDescriptor::new(25, &[4; 16], &fv), &p).unwrap();
+    /// let d = TopologyDescriptor::new(25, &[4; 16], &fv);
+    /// let o = Options::default().with_boundary(BoundaryInterpolation::EdgeAndCorner);
+    /// let s = LimitSurface::new(SchemeKind::CatmullClark, o, &d, &p).unwrap();
     /// let e = s.regular_patches();
-    /// // A 4 x 4 grid with edge-only boundaries: every face is regular (phantom points).
+    /// // A 4 x 4 grid with sharp corners: every face is regular (phantom points).
     /// assert_eq!((e.patches.len(), e.irregular.len()), (16, 0));
+    /// // Under edge-only the corners are boundary vertices of one face, not regular.
+    /// let s2 = LimitSurface::new(SchemeKind::CatmullClark, Options::default(), &d, &p).unwrap();
+    /// assert_eq!(s2.regular_patches().irregular, vec![0, 3, 12, 15]);
     /// let (f, b) = &e.patches[5];
     /// let q = s.evaluate(*f, 0.3, 0.6).unwrap().position;
     /// let r = b.point(0.3, 0.6);
