@@ -168,26 +168,41 @@ pub fn convert(input: &Path, output: &Path) -> Result<(), CliError> {
     let target = Format::of(output)?;
     let (data, _) = read_mesh(input)?;
     write_mesh(output, &data)?;
-    if target != Format::Obj {
-        let mut lost = Vec::new();
-        if !data.tags.is_empty() {
-            lost.push("subdivision tags");
-        }
-        if !data.texcoords.is_empty() {
-            lost.push("texture coordinates");
-        }
-        if !data.normals.is_empty() {
-            lost.push("normals");
-        }
-        if !lost.is_empty() {
-            eprintln!(
-                "krpa: note: {} cannot hold {}; they are not written",
-                target.name().to_ascii_uppercase(),
-                lost.join(", ")
-            );
-        }
+    let lost = target.cannot_hold(&data);
+    if !lost.is_empty() {
+        eprintln!(
+            "krpa: note: {} cannot hold {}; they are not written",
+            target.name().to_ascii_uppercase(),
+            lost.join(", ")
+        );
+    }
+    if target.triangles_only() && data.face_sizes.iter().any(|&n| n > 3) {
+        eprintln!(
+            "krpa: note: {} holds triangles only; polygons are cut into fans from their first corner (krpa triangulate --ears for non-convex ones)",
+            target.name().to_ascii_uppercase()
+        );
     }
     Ok(())
+}
+
+/// `krpa triangulate`: every polygon cut into triangles by the half-edge mesh's
+/// [`SurfaceMesh::triangulate`](krpa_mesh::SurfaceMesh::triangulate) (fan or ear
+/// clipping); tags on existing edges and vertices are kept, new diagonals are smooth.
+pub fn triangulate(input: &Path, output: &Path, ears: bool) -> Result<(), CliError> {
+    Format::of(output)?;
+    let (data, _) = read_mesh(input)?;
+    let (mut mesh, _) =
+        krpa_mesh::SurfaceMesh::from_obj(&data, Default::default()).map_err(crate::meshio::bad)?;
+    let method = if ears {
+        krpa_mesh::Triangulation::EarClipping
+    } else {
+        krpa_mesh::Triangulation::Fan
+    };
+    let faces: Vec<_> = mesh.faces().collect();
+    for f in faces {
+        mesh.triangulate(f, method).map_err(crate::meshio::bad)?;
+    }
+    write_mesh(output, &mesh.to_obj())
 }
 
 /// Arguments of `krpa render`.

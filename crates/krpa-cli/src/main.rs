@@ -56,6 +56,9 @@ extension, unwritable output, a mesh the scheme cannot take, a run over the memo
     after_help = EXIT_CODES
 )]
 struct Cli {
+    /// The format of `-` (standard input or output), for any command's mesh paths.
+    #[arg(long, global = true, value_enum)]
+    format: Option<meshio::Format>,
     #[command(subcommand)]
     command: Command,
 }
@@ -171,21 +174,32 @@ The output is the last level: its faces (hole faces stay, tagged `t hole`, as Op
     /// Print counts, Euler characteristic, genus, components, boundary loops, histograms,
     /// creases, non-manifold elements and the bounding box of a mesh.
     Info {
-        /// Input mesh (.obj, .off or .ply).
+        /// Input mesh (.obj, .off, .ply or .stl; `-` with --format).
         input: PathBuf,
         /// Print one JSON object instead of text.
         #[arg(long)]
         json: bool,
     },
-    /// Convert a mesh between OBJ, OFF and PLY (by extension).
+    /// Convert a mesh between OBJ, OFF, PLY and STL, or export it as glTF (by extension).
     #[command(
-        after_help = "OFF and PLY hold no subdivision tags, texture coordinates or normals; when converting an OBJ that has them, one note on stderr says what was dropped."
+        after_help = "Formats by extension: .obj, .off, .ply (written as ASCII), .stl (read ASCII or binary, written binary), .gltf and .glb (glTF 2.0, written only; normals and texture coordinates kept, polygons cut into fans). `-` reads standard input or writes standard output, with --format. OFF, PLY and STL hold no subdivision tags or texture coordinates, OFF and PLY no normals; when a conversion drops something, one note on stderr says what."
     )]
     Convert {
-        /// Input mesh (.obj, .off or .ply).
+        /// Input mesh (.obj, .off, .ply or .stl; `-` with --format).
         input: PathBuf,
-        /// Output mesh (.obj, .off or .ply; .ply is written as ASCII).
+        /// Output mesh (.obj, .off, .ply, .stl, .gltf or .glb; `-` with --format).
         output: PathBuf,
+    },
+    /// Cut every polygon of a mesh into triangles.
+    Triangulate {
+        /// Input mesh (.obj, .off, .ply or .stl; `-` with --format).
+        input: PathBuf,
+        /// Output mesh (by extension; `-` with --format).
+        output: PathBuf,
+        /// Ear clipping in the plane of each face (for non-convex polygons) instead of fans
+        /// from the first corner.
+        #[arg(long)]
+        ears: bool,
     },
     /// Render a mesh to PNG: shaded faces, creases highlighted, optional wireframe.
     Render {
@@ -226,6 +240,7 @@ The output is the last level: its faces (hole faces stay, tagged `t hole`, as Op
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
+    meshio::set_stdio_format(cli.format);
     match cli.command {
         Command::Subdivide {
             scheme,
@@ -250,6 +265,11 @@ fn run(cli: Cli) -> Result<(), CliError> {
         }),
         Command::Info { input, json } => info::info(&input, json),
         Command::Convert { input, output } => commands::convert(&input, &output),
+        Command::Triangulate {
+            input,
+            output,
+            ears,
+        } => commands::triangulate(&input, &output, ears),
         Command::Render {
             input,
             output,
