@@ -42,6 +42,8 @@ mod knots;
 pub mod matrix;
 pub mod triangle;
 
+#[cfg(feature = "serde")]
+mod serde_impls;
 pub use bernstein::{
     bernstein, bernstein_all, bernstein_all_into, bernstein_ders, bernstein_to_power_matrix,
     bezier_to_power, binomial, elevate_bezier_points, elevate_bezier_points_by, elevation_matrix,

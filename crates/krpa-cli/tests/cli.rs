@@ -345,7 +345,7 @@ fn every_bad_input_class_exits_3_with_one_line() {
         &krpa(&["convert", &cube, "/nonexistent/dir/x.off"]),
         "bad output dir",
     );
-    assert_bad_input(&krpa(&["convert", &cube, "x.stl"]), "bad output ext");
+    assert_bad_input(&krpa(&["convert", &cube, "x.xyz"]), "bad output ext");
     assert_bad_input(&krpa(&["render", &cube, "-o", "x.jpg"]), "render to jpg");
     // A directory leaves no temporary file behind when the rename fails.
     let target = dir.path().join("taken.off");

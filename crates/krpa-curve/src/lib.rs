@@ -45,6 +45,8 @@ pub mod nearest;
 pub mod nurbs;
 pub mod subdivision;
 
+#[cfg(feature = "serde")]
+mod serde_impls;
 pub use error::CurveError;
 pub use traits::ParametricCurve;
 

@@ -18,6 +18,7 @@ use krpa_core::{Cross, Euclidean, Linear};
 /// assert_eq!(m.indices(), vec![0, 1, 2]);
 /// ```
 #[derive(Clone, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct TriangleMesh {
     /// Vertex positions.
     pub positions: Vec<[f64; 3]>,

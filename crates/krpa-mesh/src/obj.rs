@@ -43,6 +43,7 @@ use crate::tags::{
 /// (0-based) follow those of face `i - 1` in `face_vertices`. Texture-coordinate and normal
 /// indices per corner are present only when every corner of every face has one.
 #[derive(Clone, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct ObjData {
     /// Vertex positions (`v`).
     pub positions: Vec<[f64; 3]>,

@@ -8,6 +8,7 @@
 ///
 /// The numeric values are OpenSubdiv's `Sdc::Options::VtxBoundaryInterpolation`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum InterpolateBoundary {
     /// `0`: boundary faces are not subdivided into a limit surface.
     None,
@@ -46,6 +47,7 @@ impl InterpolateBoundary {
 
 /// Crease sharpness decay rule (`t creasemethod 0/0/1 normal|chaikin`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum CreaseMethod {
     /// `normal`: uniform decay, sharpness minus one per level.
     Uniform,
@@ -81,6 +83,7 @@ impl CreaseMethod {
 
 /// Catmull-Clark weights for triangles (`t smoothtriangles 0/0/1 catmark|smooth`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum TriangleSubdivision {
     /// `catmark`: the plain Catmull-Clark rules.
     Catmark,
@@ -116,6 +119,7 @@ impl TriangleSubdivision {
 /// One creased edge: vertices `v0`, `v1` (0-based) and sharpness (10 or more is infinitely
 /// sharp in OpenSubdiv).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct EdgeCrease {
     /// One end.
     pub v0: u32,
@@ -128,6 +132,7 @@ pub struct EdgeCrease {
 /// A tag krpa does not interpret (for example the hierarchical edits `vertexedit`,
 /// `edgeedit`, `faceedit`), kept verbatim so it is written back.
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct RawTag {
     /// Tag name.
     pub name: String,
@@ -147,6 +152,7 @@ pub struct RawTag {
 /// assert!(t.is_empty());
 /// ```
 #[derive(Clone, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct SubdivTags {
     /// Creased edges, one entry per edge (crease chains are expanded into pairs).
     pub creases: Vec<EdgeCrease>,

@@ -38,6 +38,8 @@ pub mod nurbs;
 pub mod tessellate;
 pub mod volume;
 
+#[cfg(feature = "serde")]
+mod serde_impls;
 pub use error::PatchError;
 pub use traits::ParametricSurface;
 

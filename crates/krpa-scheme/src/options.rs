@@ -20,6 +20,7 @@
 /// assert_eq!(BoundaryInterpolation::default(), BoundaryInterpolation::EdgeOnly);
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum BoundaryInterpolation {
     /// No boundary interpolation: boundary faces become holes.
     None,
@@ -43,6 +44,7 @@ pub enum BoundaryInterpolation {
 /// assert_eq!(CreasingMethod::default(), CreasingMethod::Uniform);
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum CreasingMethod {
     /// Subtract one per level.
     #[default]
@@ -65,6 +67,7 @@ pub enum CreasingMethod {
 /// assert_eq!(TriangleSubdivision::default(), TriangleSubdivision::Catmark);
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum TriangleSubdivision {
     /// Standard Catmull-Clark weights.
     #[default]
@@ -84,6 +87,7 @@ pub enum TriangleSubdivision {
 /// assert_eq!(o.creasing, CreasingMethod::Chaikin);
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Options {
     /// Boundary interpolation of vertex data.
     pub boundary: BoundaryInterpolation,

@@ -48,6 +48,8 @@ pub mod phong;
 pub mod pn;
 mod tess;
 
+#[cfg(feature = "serde")]
+mod serde_impls;
 pub use bezier::BezierTriangle;
 pub use error::TriError;
 pub use join::{c0_gap, c1_gap, join_c0, join_c1};
