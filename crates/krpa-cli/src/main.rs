@@ -35,6 +35,33 @@ pub fn print_out(args: std::fmt::Arguments<'_>) {
     }
 }
 
+/// Standard output as a [`std::io::Write`] that never fails: the first error is kept for [`main`]
+/// to report, as [`print_out`] does (a closed pipe ends quietly, a full disk is exit 3), and
+/// later bytes are dropped. Mesh files written to `-` go through it.
+pub struct StdoutSink;
+
+impl std::io::Write for StdoutSink {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        let mut failed = STDOUT_ERROR.lock().unwrap_or_else(|e| e.into_inner());
+        if failed.is_none()
+            && let Err(e) = std::io::stdout().lock().write_all(buf)
+        {
+            *failed = Some(e);
+        }
+        Ok(buf.len())
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        let mut failed = STDOUT_ERROR.lock().unwrap_or_else(|e| e.into_inner());
+        if failed.is_none()
+            && let Err(e) = std::io::stdout().lock().flush()
+        {
+            *failed = Some(e);
+        }
+        Ok(())
+    }
+}
+
 /// Writes one line to stderr, ignoring failure (there is nowhere left to report it).
 pub fn print_err(args: std::fmt::Arguments<'_>) {
     let _ = writeln!(std::io::stderr().lock(), "{args}");
@@ -115,6 +142,9 @@ extension, unwritable output, a mesh the scheme cannot take, a run over the memo
     after_help = EXIT_CODES
 )]
 struct Cli {
+    /// The format of `-` (standard input or output), for any command's mesh paths.
+    #[arg(long, global = true, value_enum)]
+    format: Option<meshio::Format>,
     #[command(subcommand)]
     command: Command,
 }
@@ -236,21 +266,33 @@ The output is the last level: its faces (hole faces stay, tagged `t hole`, as Op
     /// Print counts, Euler characteristic, genus, components, boundary loops, histograms,
     /// creases, non-manifold elements and the bounding box of a mesh.
     Info {
-        /// Input mesh (.obj, .off or .ply).
+        /// Input mesh (.obj, .off, .ply or .stl; `-` with --format).
         input: PathBuf,
         /// Print one JSON object instead of text.
         #[arg(long)]
         json: bool,
     },
-    /// Convert a mesh between OBJ, OFF and PLY (by extension).
+    /// Convert a mesh between OBJ, OFF, PLY and STL, or export it as glTF (by extension).
     #[command(
-        after_help = "OFF holds no subdivision tags, texture coordinates, normals or colours; PLY holds texture coordinates (per vertex, or per corner at seams), normals (per vertex), colours, but no tags; OBJ holds no colours. When the input has what the output cannot hold, one note on stderr says what was dropped. PLY is written as ASCII up to 10000 vertices plus faces and as binary little-endian beyond."
+        after_help = "Formats by extension: .obj, .off, .ply (ASCII up to 10000 vertices plus faces, binary little-endian beyond), .stl (read ASCII or binary, written binary), .gltf and .glb (glTF 2.0, written only; normals and texture coordinates kept, polygons cut into fans). `-` reads standard input or writes standard output, with --format. OFF and STL hold no subdivision tags or texture coordinates, OFF no normals; PLY holds texture coordinates (per vertex, or per corner at seams), normals and colours but no tags; OBJ holds no colours. When a conversion drops something, one note on stderr says what."
     )]
     Convert {
-        /// Input mesh (.obj, .off or .ply).
+        /// Input mesh (.obj, .off, .ply or .stl; `-` with --format).
         input: PathBuf,
-        /// Output mesh (.obj, .off or .ply; .ply is ASCII for small meshes, binary for large).
+        /// Output mesh (.obj, .off, .ply, .stl, .gltf or .glb; `-` with --format; .ply is ASCII
+        /// for small meshes, binary for large).
         output: PathBuf,
+    },
+    /// Cut every polygon of a mesh into triangles.
+    Triangulate {
+        /// Input mesh (.obj, .off, .ply or .stl; `-` with --format).
+        input: PathBuf,
+        /// Output mesh (by extension; `-` with --format).
+        output: PathBuf,
+        /// Ear clipping in the plane of each face (for non-convex polygons) instead of fans
+        /// from the first corner.
+        #[arg(long)]
+        ears: bool,
     },
     /// Render a mesh to PNG: shaded faces, creases highlighted, optional wireframe.
     Render {
@@ -291,6 +333,7 @@ The output is the last level: its faces (hole faces stay, tagged `t hole`, as Op
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
+    meshio::set_stdio_format(cli.format);
     match cli.command {
         Command::Subdivide {
             scheme,
@@ -315,6 +358,11 @@ fn run(cli: Cli) -> Result<(), CliError> {
         }),
         Command::Info { input, json } => info::info(&input, json),
         Command::Convert { input, output } => commands::convert(&input, &output),
+        Command::Triangulate {
+            input,
+            output,
+            ears,
+        } => commands::triangulate(&input, &output, ears),
         Command::Render {
             input,
             output,

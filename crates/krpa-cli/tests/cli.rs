@@ -346,7 +346,7 @@ fn every_bad_input_class_exits_3_with_one_line() {
         &krpa(&["convert", &cube, "/nonexistent/dir/x.off"]),
         "bad output dir",
     );
-    assert_bad_input(&krpa(&["convert", &cube, "x.stl"]), "bad output ext");
+    assert_bad_input(&krpa(&["convert", &cube, "x.xyz"]), "bad output ext");
     assert_bad_input(&krpa(&["render", &cube, "-o", "x.jpg"]), "render to jpg");
     // A directory leaves no temporary file behind when the rename fails.
     let target = dir.path().join("taken.off");
@@ -1071,7 +1071,11 @@ fn convert_to_ply_keeps_uvs_at_seams() {
         assert!(head.starts_with(want), "{name}");
         // And back to OBJ: the same corner UVs.
         let again = dir.path().join(format!("{name}.obj"));
-        let o = krpa(&["convert", out.to_str().expect("path"), again.to_str().expect("path")]);
+        let o = krpa(&[
+            "convert",
+            out.to_str().expect("path"),
+            again.to_str().expect("path"),
+        ]);
         assert_eq!(code(&o), 0, "{}", stderr(&o));
         let round = krpa_mesh::obj::read_obj(&again).expect("obj");
         assert_eq!(uvs(&round), uvs(&obj), "{name}");
