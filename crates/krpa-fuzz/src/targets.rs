@@ -228,10 +228,17 @@ fn seeds(format: Format) -> &'static [(String, Vec<u8>)] {
         Format::Off => OFF
             .get_or_init(|| convert(&|d, out| krpa_mesh::formats::write_off(&mut *out, d).is_ok())),
         Format::Ply => PLY.get_or_init(|| {
-            let mut v =
-                convert(&|d, out| krpa_mesh::formats::write_ply(&mut *out, d, false).is_ok());
+            let mut v = convert(&|d, out| {
+                krpa_mesh::formats::write_ply(&mut *out, d, krpa_mesh::formats::PlyEncoding::Ascii)
+                    .is_ok()
+            });
             v.extend(convert(&|d, out| {
-                krpa_mesh::formats::write_ply(&mut *out, d, true).is_ok()
+                krpa_mesh::formats::write_ply(
+                    &mut *out,
+                    d,
+                    krpa_mesh::formats::PlyEncoding::BinaryLittleEndian,
+                )
+                .is_ok()
             }));
             v
         }),
