@@ -14,7 +14,6 @@ use krpa_subdiv::{PrimvarRefiner, Refiner, TopologyDescriptor};
 use krpa_testkit::compare::{compare_meshes, compare_points};
 use krpa_testkit::{Boundary, Creasing, TriangleWeights, data as testdata};
 
-
 fn krpa(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_krpa"))
         .args(args)
@@ -32,7 +31,9 @@ fn stderr(o: &Output) -> String {
 
 /// A test-data path (`tests/data/...`) as a string argument.
 fn data(rel: &str) -> String {
-    krpa_testkit::data::data_path(rel).to_string_lossy().into_owned()
+    krpa_testkit::data::data_path(rel)
+        .to_string_lossy()
+        .into_owned()
 }
 
 fn osd_shapes() -> Vec<PathBuf> {
@@ -1070,7 +1071,11 @@ fn convert_to_ply_keeps_uvs_at_seams() {
         assert!(head.starts_with(want), "{name}");
         // And back to OBJ: the same corner UVs.
         let again = dir.path().join(format!("{name}.obj"));
-        let o = krpa(&["convert", out.to_str().expect("path"), again.to_str().expect("path")]);
+        let o = krpa(&[
+            "convert",
+            out.to_str().expect("path"),
+            again.to_str().expect("path"),
+        ]);
         assert_eq!(code(&o), 0, "{}", stderr(&o));
         let round = krpa_mesh::obj::read_obj(&again).expect("obj");
         assert_eq!(uvs(&round), uvs(&obj), "{name}");

@@ -4,7 +4,8 @@ use std::fmt;
 
 /// Why a line (or header, or byte range) of a mesh file could not be read.
 ///
-/// Carried inside [`MeshError::File`] together with the file name and the 1-based line.
+/// Carried inside [`MeshError::File`] together with the file name and the 1-based line, or
+/// inside [`MeshError::FileAtByte`] with the byte offset (binary PLY bodies).
 #[derive(Clone, Debug, PartialEq)]
 pub enum FileErrorKind {
     /// The file holds no vertices and no faces.
@@ -45,7 +46,7 @@ pub enum FileErrorKind {
         /// What is wrong.
         reason: String,
     },
-    /// A malformed OFF or PLY header.
+    /// A malformed OFF or PLY header (or a PLY list that does not fit its header).
     BadHeader {
         /// What is wrong.
         reason: String,

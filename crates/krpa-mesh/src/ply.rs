@@ -1,40 +1,5 @@
-//! Stanford PLY (Turk's Polygon File Format), read and written by a streaming codec of
-//! this crate.
-//!
-//! Why by hand: the PLY crates of the ecosystem (`ply-rs` and its fork `ply-rs-bw`, the
-//! one krpa used) parse every element into a map from property names to boxed values,
-//! about 18 times the file's size in memory (3.3 GB for a 184 MB file) and slow to write
-//! (5.2 s for 559k vertices); none streams into flat arrays. This module reads straight
-//! from a buffered source into the [`ObjData`] arrays and writes straight from them, so
-//! reading needs the soup and a 256 KiB buffer, and writing only the buffer.
-//!
-//! Format (Greg Turk, "The PLY Polygon File Format", 1994, and the conventions of the
-//! tools that write it):
-//!
-//! * header: `ply`, `format ascii|binary_little_endian|binary_big_endian 1.0`, `comment`
-//!   and `obj_info` lines, `element NAME COUNT` followed by `property TYPE NAME` and
-//!   `property list COUNT_TYPE ITEM_TYPE NAME` lines, `end_header`; the types are `char`
-//!   `uchar` `short` `ushort` `int` `uint` `float` `double` and their sized aliases
-//!   `int8` .. `float64`;
-//! * `vertex`: `x y z` (required), normals `nx ny nz`, texture coordinates `u v`, `s t`,
-//!   `texture_u texture_v` or `texture_s texture_t`, colours `red green blue [alpha]`
-//!   (integer types scaled from their range to [0, 1], float types as they are);
-//! * `face`: the index list `vertex_indices` (or `vertex_index`), and per-corner texture
-//!   coordinates as MeshLab writes them, a list `texcoord` of `2n` values;
-//! * every other element and property is read past and ignored.
-//!
-//! Reading maps per-vertex UVs and normals to one texture coordinate / normal per vertex
-//! with `face_texcoords` / `face_normals` equal to the corner's vertex; per-corner UVs to one
-//! texture coordinate per corner. Writing puts UVs per vertex when every corner of a vertex
-//! has the same UV, else as the per-face `texcoord` list (UV seams); normals per vertex when
-//! they agree at every vertex (else they are not written; [`ply_drops`] says so). Positions,
-//! normals and UVs are written as `double` (exact), colours as `uchar` when every channel is
-//! a multiple of 1/255, else as `float`.
-//!
-//! Errors name the file and, for the header and ASCII bodies, the 1-based line
-//! ([`MeshError::File`]); for binary bodies the byte offset ([`MeshError::FileAtByte`]).
-//! Header counts are checked against the file's size (when it is known) and against the
-//! reader's memory limit before anything is allocated.
+//! The PLY codec behind [`crate::formats`]'s PLY functions; its documentation (why it is
+//! written by hand, the format, the mapping to [`ObjData`]) is there.
 
 use std::io::{Read, Write};
 use std::path::Path;
