@@ -325,6 +325,12 @@ impl<W: Write> TextOut<W> {
         Ok(())
     }
 
+    /// One byte, without handing a full buffer on (the next line end does).
+    #[inline]
+    pub(crate) fn push(&mut self, b: u8) {
+        self.buf.push(b);
+    }
+
     /// Raw bytes.
     #[inline]
     pub(crate) fn bytes(&mut self, b: &[u8]) -> std::io::Result<()> {

@@ -657,8 +657,10 @@ fn write_obj_inner(w: impl Write, d: &ObjData, precision: Precision) -> Result<(
         }
     }
     let mut o = TextOut::new(w, precision);
+    // Bytes go to the buffer without a check; it is handed to the writer at each line end
+    // (a line as long as a face of a million corners just grows the buffer).
     for p in &d.positions {
-        o.bytes(b"v")?;
+        o.push(b'v');
         o.floats(p)?;
         o.newline()?;
     }
@@ -674,24 +676,25 @@ fn write_obj_inner(w: impl Write, d: &ObjData, precision: Precision) -> Result<(
     }
     let mut c = 0usize;
     for &n in &d.face_sizes {
-        o.bytes(b"f")?;
+        o.push(b'f');
         for k in c..c + n as usize {
-            o.bytes(b" ")?;
+            o.push(b' ');
             o.uint(u64::from(d.face_vertices[k]) + 1)?;
             match (&d.face_texcoords, &d.face_normals) {
                 (None, None) => {}
                 (Some(t), None) => {
-                    o.bytes(b"/")?;
+                    o.push(b'/');
                     o.uint(u64::from(t[k]) + 1)?;
                 }
                 (None, Some(nn)) => {
-                    o.bytes(b"//")?;
+                    o.push(b'/');
+                    o.push(b'/');
                     o.uint(u64::from(nn[k]) + 1)?;
                 }
                 (Some(t), Some(nn)) => {
-                    o.bytes(b"/")?;
+                    o.push(b'/');
                     o.uint(u64::from(t[k]) + 1)?;
-                    o.bytes(b"/")?;
+                    o.push(b'/');
                     o.uint(u64::from(nn[k]) + 1)?;
                 }
             }
