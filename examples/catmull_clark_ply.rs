@@ -8,8 +8,9 @@
 //! (`cc_limit.obj`). It checks that the normals are unit length and point out of the
 //! closed mesh.
 
+use krpa::mesh::SurfaceMesh;
+use krpa::mesh::formats::{PlyEncoding, write_ply_file};
 use krpa::mesh::obj::{ObjData, read_obj, write_obj_file};
-use krpa::mesh::{SurfaceMesh, formats::write_ply_file};
 use krpa::scheme::SchemeKind;
 use krpa::subdiv::{MeshTopology, PrimvarRefiner, Refiner};
 
@@ -76,7 +77,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         surface.face_sizes.push(f.len() as u32);
         surface.face_vertices.extend_from_slice(f);
     }
-    write_ply_file(out.join("cc_limit.ply"), &surface, true)?;
+    write_ply_file(
+        out.join("cc_limit.ply"),
+        &surface,
+        PlyEncoding::BinaryLittleEndian,
+    )?;
     surface.normals = normals;
     surface.face_normals = Some(surface.face_vertices.clone());
     write_obj_file(out.join("cc_limit.obj"), &surface)?;

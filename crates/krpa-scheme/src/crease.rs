@@ -336,3 +336,24 @@ fn semi_sharp_sum(around: &[f32]) -> (f32, usize) {
     }
     (sum, count)
 }
+
+/// The weights of the phantom point beyond the end `e` of a B-spline control polygon whose
+/// neighbour is `i`: `2 e - i`, the reflection of `i` through `e`, as `[w_e, w_i]`.
+///
+/// A uniform cubic B-spline (the regular Catmull-Clark patch row across a boundary or an
+/// infinitely sharp crease) whose outer control point is this phantom point has, on the
+/// crease, exactly the crease curve's rule: the end point's B-spline weights (1/6, 4/6, 1/6)
+/// over (2 e - i, e, i) collapse to `e`, so the patch boundary interpolates the crease curve
+/// as the crease vertex rule does (Niessner, Loop, Meyer and DeRose, "Feature-adaptive GPU
+/// rendering of Catmull-Clark subdivision surfaces", ACM TOG 31(1), 2012; OpenSubdiv's
+/// boundary patches use the same points).
+///
+/// ```
+/// let [we, wi] = krpa_scheme::PHANTOM_POINT_WEIGHTS;
+/// assert_eq!(we + wi, 1.0); // an affine combination
+/// let (e, i) = (1.0, 3.0);
+/// let phantom = we * e + wi * i;
+/// // The cubic B-spline end weights over (phantom, e, i) give the end point back.
+/// assert_eq!((phantom + 4.0 * e + i) / 6.0, e);
+/// ```
+pub const PHANTOM_POINT_WEIGHTS: [f64; 2] = [2.0, -1.0];

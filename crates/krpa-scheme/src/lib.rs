@@ -35,8 +35,8 @@ mod options;
 mod schemes;
 
 pub use crease::{
-    Crease, Rule, SHARPNESS_INFINITE, SHARPNESS_SMOOTH, is_infinite, is_semi_sharp, is_sharp,
-    is_smooth,
+    Crease, PHANTOM_POINT_WEIGHTS, Rule, SHARPNESS_INFINITE, SHARPNESS_SMOOTH, is_infinite,
+    is_semi_sharp, is_sharp, is_smooth,
 };
 pub use extra::{Butterfly, DooSabin, Kobbelt, MidEdge, Sqrt3};
 pub use mask::{EdgeNeighborhood, Mask, Scheme, SchemeKind, Split, VertexNeighborhood};

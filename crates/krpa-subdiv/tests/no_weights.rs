@@ -2,6 +2,9 @@
 //! masks in krpa-scheme (issue 13), so that a scheme's rules live in one place and a fast
 //! path cannot silently keep an old weight. This test reads the crate's own sources (not
 //! test data) and fails on any code line holding a literal weight of the built schemes.
+//! Parameter-domain arithmetic that happens to use such a number (the halving of a unit
+//! square into quadrants, dyadic rescaling of (u, v)) is exempt only where its line says so
+//! in a trailing `// not a weight: REASON` comment.
 
 use std::path::Path;
 
@@ -35,6 +38,9 @@ fn code_lines(path: &Path, out: &mut Vec<(String, usize, String)>) {
             let text = std::fs::read_to_string(&p).expect("source");
             for (i, line) in text.lines().enumerate() {
                 let code = line.split("//").next().unwrap_or("");
+                if line.contains("// not a weight: ") {
+                    continue;
+                }
                 out.push((p.display().to_string(), i + 1, code.to_string()));
             }
         }

@@ -63,7 +63,7 @@ impl LimitPoint {
             return None;
         }
         let gaussian = (l * nn - m * m) / det;
-        let mean = (e * nn - 2.0 * f * m + g * l) / (2.0 * det);
+        let mean = (e * nn - 2.0 * f * m + g * l) / (2.0 * det); // not a weight: the mean-curvature formula (E N - 2 F M + G L) / (2 (E G - F^2))
         let disc = (mean * mean - gaussian).max(0.0).sqrt();
         let principal = [mean + disc, mean - disc];
         let unit = |a: f64, b: f64| -> Option<P3> {

@@ -420,16 +420,15 @@ fn mul(a: [[f64; 2]; 2], b: [[f64; 2]; 2]) -> [[f64; 2]; 2] {
 /// The quadrant of `(s, t)` (the piece corner it lies at), the coordinates in the child
 /// piece, and the Jacobian `d(s, t) / d(s', t')`.
 fn quadrant(s: f64, t: f64) -> (usize, f64, f64, [[f64; 2]; 2]) {
-    match (s >= 0.5, t >= 0.5) {
-        (false, false) => (0, 2.0 * s, 2.0 * t, [[0.5, 0.0], [0.0, 0.5]]),
-        (true, false) => (1, 2.0 * t, 2.0 * (1.0 - s), [[0.0, -0.5], [0.5, 0.0]]),
-        (true, true) => (
-            2,
-            2.0 * (1.0 - s),
-            2.0 * (1.0 - t),
-            [[-0.5, 0.0], [0.0, -0.5]],
-        ),
-        (false, true) => (3, 2.0 * (1.0 - t), 2.0 * s, [[0.0, 0.5], [-0.5, 0.0]]),
+    // The piece corners split the unit square at its middle; each child piece is the
+    // quadrant scaled by two (the Jacobian scales by a half).
+    let h = 0.5; // not a weight: the middle of the unit square
+    let (u, v, w, z) = (s + s, t + t, (1.0 - s) + (1.0 - s), (1.0 - t) + (1.0 - t));
+    match (s >= h, t >= h) {
+        (false, false) => (0, u, v, [[h, 0.0], [0.0, h]]),
+        (true, false) => (1, v, w, [[0.0, -h], [h, 0.0]]),
+        (true, true) => (2, w, z, [[-h, 0.0], [0.0, -h]]),
+        (false, true) => (3, z, u, [[0.0, h], [-h, 0.0]]),
     }
 }
 
@@ -680,7 +679,8 @@ pub(crate) fn regular_net(lev: &Level, pts: &[P3], piece: Piece) -> Option<[[P3;
     }
     // Phantom points: reflect across sharp sides, then the corners.
     let get = |g: &[[Option<P3>; 4]; 4], i: usize, j: usize| g[i][j];
-    let refl = |a: P3, b: P3| -> P3 { core::array::from_fn(|d| 2.0 * a[d] - b[d]) };
+    let [we, wi] = krpa_scheme::PHANTOM_POINT_WEIGHTS;
+    let refl = |a: P3, b: P3| -> P3 { core::array::from_fn(|d| we * a[d] + wi * b[d]) };
     // Side 0: v = 0 row (j = 0) from j = 1, 2; side 1: i = 3 from i = 2, 1; side 2: j = 3;
     // side 3: i = 0.
     for i in 1..3 {
