@@ -11,6 +11,7 @@
 
 mod commands;
 mod engine;
+mod eval;
 mod gallery;
 mod info;
 mod meshio;
@@ -217,6 +218,59 @@ The output is the last level: its faces (hole faces stay, tagged `t hole`, as Op
         #[arg(long, default_value = "iso", value_parser = clap::value_parser!(View))]
         view: View,
     },
+    /// Evaluate the exact limit surface (Catmull-Clark quads) on a grid per face or at
+    /// listed (face, u, v).
+    #[command(
+        after_help = "--grid K: every base face with a limit surface on a K x K grid (u = i/(K-1), v = j/(K-1), i fastest), one block of vertices per face in face order, written as a mesh with each block's grid faces and exact normals (the layout of OpenSubdiv Bfr's tutorial grids). Holes and boundary faces under boundary none are skipped. --at FILE: lines `face u v` (blank lines and # comments skipped), one JSON object per line with position, du and dv (and duu, duv, dvv with --derivatives; \"irregular\": true at an extraordinary vertex, where du and dv are its limit tangents). A bad (face, u, v), a hole or a face without a limit is bad input (3); Loop and non-quad faces are not built yet (4)."
+    )]
+    Eval {
+        /// The scheme (catmull-clark only for now).
+        #[arg(long, value_enum, default_value = "catmull-clark")]
+        scheme: Scheme,
+        /// Boundary interpolation (default: the file's tag, else edge-only).
+        #[arg(long, value_enum)]
+        boundary: Option<Boundary>,
+        /// Crease sharpness decay (default: the file's tag, else uniform).
+        #[arg(long, value_enum)]
+        creasing: Option<Creasing>,
+        /// A K x K grid per face (2 to 1024).
+        #[arg(long, value_parser = clap::value_parser!(u32).range(2..=1024), conflicts_with = "at", required_unless_present = "at")]
+        grid: Option<u32>,
+        /// A file of `face u v` lines.
+        #[arg(long)]
+        at: Option<PathBuf>,
+        /// Also write second derivatives (with --at).
+        #[arg(long)]
+        derivatives: bool,
+        /// Input mesh (.obj, .off or .ply).
+        input: PathBuf,
+        /// Output: a mesh for --grid, JSON lines for --at.
+        #[arg(short, long)]
+        output: PathBuf,
+    },
+    /// Tessellate the exact limit surface (Catmull-Clark quads) into a watertight quad mesh.
+    #[command(
+        after_help = "--rate N: an N x N grid per base face (default 8), vertices on shared edges and corners evaluated once and shared, so the mesh is closed where the input is. --tolerance T: the smallest rate 1, 2, 4, ... 1024 whose cells stay within T of the surface at their centres and edge midpoints (one rate for all faces). Positions and normals are exact."
+    )]
+    Tessellate {
+        /// Quads per face edge (1 to 1024).
+        #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1024), conflicts_with = "tolerance")]
+        rate: Option<u32>,
+        /// Chordal tolerance, in the mesh's units.
+        #[arg(long)]
+        tolerance: Option<f64>,
+        /// Boundary interpolation (default: the file's tag, else edge-only).
+        #[arg(long, value_enum)]
+        boundary: Option<Boundary>,
+        /// Crease sharpness decay (default: the file's tag, else uniform).
+        #[arg(long, value_enum)]
+        creasing: Option<Creasing>,
+        /// Input mesh (.obj, .off or .ply).
+        input: PathBuf,
+        /// Output mesh (.obj, .off or .ply).
+        #[arg(short, long)]
+        output: PathBuf,
+    },
     /// Draw the figures of the lectures krpa implements into a folder, with index.html.
     Gallery {
         /// Output folder (created if missing).
@@ -271,6 +325,36 @@ fn run(cli: Cli) -> Result<(), CliError> {
             size,
             view,
         }),
+        Command::Eval {
+            scheme,
+            boundary,
+            creasing,
+            grid,
+            at,
+            derivatives,
+            input,
+            output,
+        } => eval::eval(&eval::EvalArgs {
+            scheme,
+            boundary,
+            creasing,
+            samples: match (grid, at) {
+                (Some(k), _) => eval::Samples::Grid(k),
+                (None, Some(p)) => eval::Samples::At(p),
+                (None, None) => eval::Samples::Grid(2),
+            },
+            derivatives,
+            input,
+            output,
+        }),
+        Command::Tessellate {
+            rate,
+            tolerance,
+            boundary,
+            creasing,
+            input,
+            output,
+        } => eval::tessellate(rate, tolerance, boundary, creasing, &input, &output),
         Command::Gallery { out } => gallery::gallery(&out),
     }
 }

@@ -20,6 +20,81 @@ pub struct Tessellation {
 }
 
 impl LimitSurface {
+    /// The smallest uniform rate `1, 2, 4, ..., 1024` at which the tessellation stays within
+    /// `tolerance` of the surface, measured at the centre and edge midpoints of every cell
+    /// against the bilinear interpolation of its corners (a sampled chordal error, so a
+    /// bound only at those points). Per-edge rates are not built: one rate serves all faces.
+    ///
+    /// # Errors
+    /// [`EvalError::Unsupported`] for a tolerance that is not positive and finite, or that
+    /// needs a rate above 1024; the evaluator's errors for unsupported faces.
+    ///
+    /// ```
+    /// # use krpa_scheme::{Options, SchemeKind}; use krpa_subdiv::*;
+    /// let p: Vec<[f64; 3]> = (0..8).map(|i| [(i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64]).collect();
+    /// let fv = [0, 2, 3, 1, 4, 5, 7, 6, 0, 1, 5, 4, 2, 6, 7, 3, 0, 4, 6, 2, 1, 3, 7, 5];
+    /// let s = LimitSurface::new(SchemeKind::CatmullClark, Options::default(), &TopologyDescriptor::new(8, &[4; 6], &fv), &p).unwrap();
+    /// let coarse = s.rate_for_tolerance(0.05).unwrap();
+    /// let fine = s.rate_for_tolerance(0.001).unwrap();
+    /// assert!(coarse < fine && fine <= 64);
+    /// ```
+    pub fn rate_for_tolerance(&self, tolerance: f64) -> Result<usize, EvalError> {
+        if !(tolerance > 0.0 && tolerance.is_finite()) {
+            return Err(EvalError::Unsupported {
+                face: 0,
+                what: "a tolerance that is not positive and finite",
+            });
+        }
+        let mut rate = 1;
+        while rate <= 1024 {
+            if self.chordal_error(rate)? <= tolerance {
+                return Ok(rate);
+            }
+            rate *= 2;
+        }
+        Err(EvalError::Unsupported {
+            face: 0,
+            what: "a tolerance needing a rate above 1024",
+        })
+    }
+
+    fn chordal_error(&self, rate: usize) -> Result<f64, EvalError> {
+        let h = 1.0 / rate as f64;
+        let mut worst = 0.0f64;
+        for f in 0..self.num_faces() {
+            if !self.has_limit(f) {
+                continue;
+            }
+            let mut corner = vec![[0.0; 3]; (rate + 1) * (rate + 1)];
+            for j in 0..=rate {
+                for i in 0..=rate {
+                    corner[j * (rate + 1) + i] =
+                        self.evaluate(f, i as f64 * h, j as f64 * h)?.position;
+                }
+            }
+            let at = |i: usize, j: usize| corner[j * (rate + 1) + i];
+            for j in 0..rate {
+                for i in 0..rate {
+                    let (a, b, c, d) = (at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+                    for (x, y) in [(0.5, 0.5), (0.5, 0.0), (0.0, 0.5), (1.0, 0.5), (0.5, 1.0)] {
+                        let bil: P3 = core::array::from_fn(|k| {
+                            (1.0 - x) * (1.0 - y) * a[k]
+                                + x * (1.0 - y) * b[k]
+                                + x * y * c[k]
+                                + (1.0 - x) * y * d[k]
+                        });
+                        let u = ((i as f64 + x) * h).min(1.0);
+                        let v = ((j as f64 + y) * h).min(1.0);
+                        let p = self.evaluate(f, u, v)?.position;
+                        let e = (0..3).map(|k| (p[k] - bil[k]).powi(2)).sum::<f64>().sqrt();
+                        worst = worst.max(e);
+                    }
+                }
+            }
+        }
+        Ok(worst)
+    }
+
     /// Tessellates every base face that has a limit surface into a `rate x rate` grid of
     /// quads at `u, v = i / rate`, welded along shared edges and corners: a vertex on an
     /// edge or at a corner is evaluated once (from the lowest-numbered face that has it) and

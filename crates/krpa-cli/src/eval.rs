@@ -1,0 +1,196 @@
+//! `krpa eval` and `krpa tessellate`: the exact limit surface of a mesh at (face, u, v).
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use krpa_mesh::obj::ObjData;
+use krpa_subdiv::{EvalError, LimitPoint, LimitSurface, TopologyDescriptor};
+
+use crate::meshio::{read_mesh, write_file, write_mesh};
+use crate::{Boundary, CliError, Creasing, Scheme, engine};
+
+/// Where `krpa eval` evaluates.
+#[derive(Clone, Debug)]
+pub enum Samples {
+    /// A `k x k` grid per face.
+    Grid(u32),
+    /// `face u v` lines of a file.
+    At(PathBuf),
+}
+
+/// The arguments of `krpa eval`.
+#[derive(Clone, Debug)]
+pub struct EvalArgs {
+    pub scheme: Scheme,
+    pub boundary: Option<Boundary>,
+    pub creasing: Option<Creasing>,
+    pub samples: Samples,
+    pub derivatives: bool,
+    pub input: PathBuf,
+    pub output: PathBuf,
+}
+
+fn eval_error(name: &str, e: EvalError) -> CliError {
+    match e {
+        EvalError::Unsupported { .. } | EvalError::Internal { .. } => {
+            CliError::Internal(format!("{name}: {e}"))
+        }
+        EvalError::Subdiv(s) => engine::subdiv_error(name, s),
+        _ => CliError::BadInput(format!("{name}: {e}")),
+    }
+}
+
+/// The limit surface of a mesh file with its tags (flags over tags, as `subdivide`).
+fn load(
+    scheme: Scheme,
+    boundary: Option<Boundary>,
+    creasing: Option<Creasing>,
+    input: &std::path::Path,
+) -> Result<(LimitSurface, String), CliError> {
+    let name = input.display().to_string();
+    let (data, _) = read_mesh(input)?;
+    let kind = engine::kind(scheme)?;
+    if scheme != Scheme::CatmullClark {
+        return Err(CliError::Internal(format!(
+            "{name}: exact evaluation of {} is not built yet (Catmull-Clark only)",
+            scheme.name()
+        )));
+    }
+    let tags = &data.tags;
+    let creases: Vec<[u32; 2]> = tags.creases.iter().map(|c| [c.v0, c.v1]).collect();
+    let crease_s: Vec<f32> = tags.creases.iter().map(|c| c.sharpness as f32).collect();
+    let corners: Vec<u32> = tags.corners.iter().map(|c| c.0).collect();
+    let corner_s: Vec<f32> = tags.corners.iter().map(|c| c.1 as f32).collect();
+    let d = TopologyDescriptor::new(data.positions.len(), &data.face_sizes, &data.face_vertices)
+        .with_creases(&creases, &crease_s)
+        .with_corners(&corners, &corner_s)
+        .with_holes(&tags.holes);
+    let options = engine::options(tags, boundary, creasing);
+    let s =
+        LimitSurface::new(kind, options, &d, &data.positions).map_err(|e| eval_error(&name, e))?;
+    Ok((s, name))
+}
+
+fn json3(out: &mut String, key: &str, p: [f64; 3]) {
+    let _ = write!(out, ",\"{key}\":[{:?},{:?},{:?}]", p[0], p[1], p[2]);
+}
+
+fn json_line(face: usize, u: f64, v: f64, p: &LimitPoint, derivatives: bool) -> String {
+    let mut s = format!("{{\"face\":{face},\"u\":{u:?},\"v\":{v:?}");
+    json3(&mut s, "position", p.position);
+    json3(&mut s, "du", p.du);
+    json3(&mut s, "dv", p.dv);
+    if derivatives {
+        json3(&mut s, "duu", p.duu);
+        json3(&mut s, "duv", p.duv);
+        json3(&mut s, "dvv", p.dvv);
+    }
+    if p.irregular {
+        s.push_str(",\"irregular\":true");
+    }
+    s.push_str("}\n");
+    s
+}
+
+/// `krpa eval`.
+pub fn eval(a: &EvalArgs) -> Result<(), CliError> {
+    let (s, name) = load(a.scheme, a.boundary, a.creasing, &a.input)?;
+    match &a.samples {
+        Samples::Grid(k) => {
+            let k = *k as usize;
+            let mut out = ObjData::default();
+            for f in 0..s.num_faces() {
+                if !s.has_limit(f) {
+                    continue;
+                }
+                let first = out.positions.len() as u32;
+                for j in 0..k {
+                    for i in 0..k {
+                        let (u, v) = (i as f64 / (k - 1) as f64, j as f64 / (k - 1) as f64);
+                        let p = s.evaluate(f, u, v).map_err(|e| eval_error(&name, e))?;
+                        out.positions.push(p.position);
+                        out.normals.push(p.normal());
+                    }
+                }
+                for j in 0..k - 1 {
+                    for i in 0..k - 1 {
+                        let at = |i: usize, j: usize| first + (j * k + i) as u32;
+                        out.face_sizes.push(4);
+                        out.face_vertices.extend([
+                            at(i, j),
+                            at(i + 1, j),
+                            at(i + 1, j + 1),
+                            at(i, j + 1),
+                        ]);
+                    }
+                }
+            }
+            out.face_normals = Some(out.face_vertices.clone());
+            write_mesh(&a.output, &out)
+        }
+        Samples::At(path) => {
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| CliError::BadInput(format!("{}: {e}", path.display())))?;
+            let mut out = String::new();
+            for (n, line) in text.lines().enumerate() {
+                let line = line.trim();
+                if line.is_empty() || line.starts_with('#') {
+                    continue;
+                }
+                let bad = || {
+                    CliError::BadInput(format!(
+                        "{}:{}: expected `face u v`, found `{line}`",
+                        path.display(),
+                        n + 1
+                    ))
+                };
+                let mut it = line.split_whitespace();
+                let face: usize = it.next().and_then(|x| x.parse().ok()).ok_or_else(bad)?;
+                let u: f64 = it.next().and_then(|x| x.parse().ok()).ok_or_else(bad)?;
+                let v: f64 = it.next().and_then(|x| x.parse().ok()).ok_or_else(bad)?;
+                if it.next().is_some() {
+                    return Err(bad());
+                }
+                let p = s
+                    .evaluate(face, u, v)
+                    .map_err(|e| eval_error(&format!("{}:{}", path.display(), n + 1), e))?;
+                out.push_str(&json_line(face, u, v, &p, a.derivatives));
+            }
+            write_file(&a.output, out.as_bytes())
+        }
+    }
+}
+
+/// `krpa tessellate`.
+pub fn tessellate(
+    rate: Option<u32>,
+    tolerance: Option<f64>,
+    boundary: Option<Boundary>,
+    creasing: Option<Creasing>,
+    input: &std::path::Path,
+    output: &std::path::Path,
+) -> Result<(), CliError> {
+    let (s, name) = load(Scheme::CatmullClark, boundary, creasing, input)?;
+    let rate = match (rate, tolerance) {
+        (Some(r), _) => r as usize,
+        (None, Some(t)) => {
+            if !(t > 0.0 && t.is_finite()) {
+                return Err(CliError::BadInput(format!("tolerance {t} is not positive")));
+            }
+            s.rate_for_tolerance(t).map_err(|e| eval_error(&name, e))?
+        }
+        (None, None) => 8,
+    };
+    let t = s.tessellate(rate).map_err(|e| eval_error(&name, e))?;
+    let mut out = ObjData {
+        positions: t.positions,
+        normals: t.normals,
+        ..ObjData::default()
+    };
+    for q in &t.quads {
+        out.face_sizes.push(4);
+        out.face_vertices.extend_from_slice(q);
+    }
+    out.face_normals = Some(out.face_vertices.clone());
+    write_mesh(output, &out)
+}

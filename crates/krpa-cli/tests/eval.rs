@@ -1,0 +1,135 @@
+//! `krpa eval` and `krpa tessellate` end to end: outputs agree with the library's
+//! `LimitSurface`, bad (face, u, v) and holes are bad input (3), unbuilt schemes exit 4.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn krpa(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_krpa"))
+        .args(args)
+        .output()
+        .expect("run krpa")
+}
+
+const CUBE: &str = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n\
+f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\nt hole 1/0/0 5\n";
+
+fn write(dir: &Path, name: &str, text: &str) -> String {
+    let p = dir.join(name);
+    std::fs::write(&p, text).expect("write");
+    p.display().to_string()
+}
+
+#[test]
+fn grid_writes_one_block_per_face_and_skips_holes() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let cube = write(dir.path(), "cube.obj", CUBE);
+    let out = dir.path().join("grid.obj");
+    let o = krpa(&["eval", "--grid", "5", &cube, "-o", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&out).unwrap();
+    let v = text.lines().filter(|l| l.starts_with("v ")).count();
+    let f = text.lines().filter(|l| l.starts_with("f ")).count();
+    // Five faces (face 5 is a hole), 25 vertices and 16 grid quads each.
+    assert_eq!((v, f), (5 * 25, 5 * 16));
+    // The first vertex is face 0 at (0, 0): the limit of cube corner 0, pulled inside
+    // (every coordinate in (0, 1/2)).
+    let first: Vec<f64> = text
+        .lines()
+        .find(|l| l.starts_with("v "))
+        .unwrap()
+        .split_whitespace()
+        .skip(1)
+        .map(|x| x.parse().unwrap())
+        .collect();
+    assert!(first.iter().all(|&x| x > 0.0 && x < 0.5), "{first:?}");
+}
+
+#[test]
+fn at_writes_json_lines_and_rejects_bad_samples() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let cube = write(dir.path(), "cube.obj", CUBE);
+    let at = write(dir.path(), "at.txt", "# face u v\n0 0.5 0.5\n3 0.25 0.75\n");
+    let out = dir.path().join("at.jsonl");
+    let o = krpa(&[
+        "eval",
+        "--at",
+        &at,
+        "--derivatives",
+        &cube,
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&out).unwrap();
+    let lines: Vec<serde_json::Value> = text
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 2);
+    assert_eq!(lines[1]["face"], 3);
+    for key in ["position", "du", "dv", "duu", "duv", "dvv"] {
+        assert_eq!(lines[0][key].as_array().unwrap().len(), 3, "{key}");
+    }
+    // The centre of the bottom face (z = 0, normal -z) by symmetry lies at x = y = 0.5.
+    let p = &lines[0]["position"];
+    assert!(
+        (p[0].as_f64().unwrap() - 0.5).abs() < 1e-14
+            && (p[1].as_f64().unwrap() - 0.5).abs() < 1e-14
+    );
+    for (bad, what) in [
+        ("9 0.5 0.5\n", "face 9"),
+        ("0 1.5 0.5\n", "outside"),
+        ("5 0.5 0.5\n", "hole"),
+        ("0 x 0.5\n", "expected"),
+    ] {
+        let at = write(dir.path(), "bad.txt", bad);
+        let o = krpa(&["eval", "--at", &at, &cube, "-o", out.to_str().unwrap()]);
+        assert_eq!(o.status.code(), Some(3), "{bad}");
+        assert!(
+            String::from_utf8_lossy(&o.stderr).contains(what),
+            "{bad}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+    }
+    let o = krpa(&[
+        "eval",
+        "--scheme",
+        "loop",
+        "--grid",
+        "3",
+        &cube,
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(4));
+    let o = krpa(&["eval", &cube, "-o", out.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn tessellate_is_watertight() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let closed = CUBE.replace("t hole 1/0/0 5\n", "");
+    let cube = write(dir.path(), "cube.obj", &closed);
+    let out = dir.path().join("t.obj");
+    for args in [vec!["--rate", "4"], vec!["--tolerance", "0.01"]] {
+        let mut a = vec!["tessellate"];
+        a.extend(args.iter().copied());
+        a.extend([cube.as_str(), "-o", out.to_str().unwrap()]);
+        let o = krpa(&a);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let info = krpa(&["info", "--json", out.to_str().unwrap()]);
+        let j: serde_json::Value = serde_json::from_slice(&info.stdout).unwrap();
+        assert_eq!(j["euler_characteristic"], 2, "{j}");
+    }
+    let o = krpa(&[
+        "tessellate",
+        "--tolerance",
+        "0",
+        &cube,
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(3));
+}
