@@ -104,13 +104,9 @@ pub fn eval(a: &EvalArgs) -> Result<(), CliError> {
                     continue;
                 }
                 let first = out.positions.len() as u32;
-                for j in 0..k {
-                    for i in 0..k {
-                        let (u, v) = (i as f64 / (k - 1) as f64, j as f64 / (k - 1) as f64);
-                        let p = s.evaluate(f, u, v).map_err(|e| eval_error(&name, e))?;
-                        out.positions.push(p.position);
-                        out.normals.push(p.normal());
-                    }
+                for p in s.evaluate_grid(f, k).map_err(|e| eval_error(&name, e))? {
+                    out.positions.push(p.position);
+                    out.normals.push(p.normal());
                 }
                 for j in 0..k - 1 {
                     for i in 0..k - 1 {

@@ -730,3 +730,26 @@ fn patch_export_equals_the_evaluator() {
     }
     assert!(compared > 1000, "{compared}");
 }
+
+/// `evaluate_grid` shares the local refinement between the points of a face and gives the
+/// same values as `evaluate`, bit for bit.
+#[test]
+fn grid_evaluation_equals_pointwise_evaluation() {
+    let mut compared = 0;
+    for (name, soup, o) in quad_shapes().into_iter().step_by(2) {
+        let Ok(s) = surface(&soup, &o) else { continue };
+        for f in (0..soup.num_faces()).filter(|&f| s.has_limit(f)) {
+            let g = s.evaluate_grid(f, 5).unwrap();
+            for (n, p) in g.iter().enumerate() {
+                let (u, v) = ((n % 5) as f64 / 4.0, (n / 5) as f64 / 4.0);
+                assert_eq!(
+                    *p,
+                    s.evaluate(f, u, v).unwrap(),
+                    "{name} face {f} ({u}, {v})"
+                );
+                compared += 1;
+            }
+        }
+    }
+    assert!(compared > 10_000, "{compared}");
+}

@@ -300,6 +300,61 @@ impl LimitSurface {
         Ok(())
     }
 
+    /// The limit surface on a `k x k` grid of base face `face` (`u = i / (k - 1)`,
+    /// `v = j / (k - 1)`, `i` fastest), equal point for point to
+    /// [`evaluate`](Self::evaluate) but sharing the local refinement between the points:
+    /// each piece is refined once for all the points in it.
+    ///
+    /// # Errors
+    /// As [`evaluate`](Self::evaluate); [`EvalError::Unsupported`] for `k` below 2 or above
+    /// 4096.
+    ///
+    /// ```
+    /// # use krpa_scheme::{Options, SchemeKind}; use krpa_subdiv::*;
+    /// let p: Vec<[f64; 3]> = (0..8).map(|i| [(i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64]).collect();
+    /// let fv = [0, 2, 3, 1, 4, 5, 7, 6, 0, 1, 5, 4, 2, 6, 7, 3, 0, 4, 6, 2, 1, 3, 7, 5];
+    /// let s = LimitSurface::new(SchemeKind::CatmullClark, Options::default(), &TopologyDescriptor::new(8, &[4; 6], &fv), &p).unwrap();
+    /// let g = s.evaluate_grid(2, 9).unwrap();
+    /// assert_eq!(g.len(), 81);
+    /// assert_eq!(g[10], s.evaluate(2, 0.125, 0.125).unwrap());
+    /// ```
+    pub fn evaluate_grid(&self, face: usize, k: usize) -> Result<Vec<LimitPoint>, EvalError> {
+        self.check_face(face)?;
+        if !(2..=4096).contains(&k) {
+            return Err(EvalError::Unsupported {
+                face,
+                what: "a grid size outside 2 to 4096",
+            });
+        }
+        let h = 1.0 / (k - 1) as f64;
+        let samples: Vec<(usize, f64, f64)> = (0..k * k)
+            .map(|n| (n, (n % k) as f64 * h, (n / k) as f64 * h))
+            .collect();
+        let mut out = vec![LimitPoint::default(); k * k];
+        let piece = Piece {
+            face,
+            rotation: 0,
+            jac: [[1.0, 0.0], [0.0, 1.0]],
+        };
+        let base = self.refiner.level(0);
+        if regular_net(base, &self.points, piece).is_some() {
+            for &(n, u, v) in &samples {
+                out[n] =
+                    regular_patch(base, &self.points, piece, u, v).ok_or(EvalError::Internal {
+                        what: "regular patch vanished",
+                    })?;
+            }
+            return Ok(out);
+        }
+        let local = extract(&self.refiner, base, &self.points, piece)?;
+        let piece = Piece {
+            face: local.face,
+            ..piece
+        };
+        descend(local, piece, &samples, &mut out, 0)?;
+        Ok(out)
+    }
+
     /// The limit surface at `(u, v)` of base face `face` (`u`, `v` in `[0, 1]`), with its
     /// first and second partial derivatives.
     ///
@@ -431,6 +486,93 @@ fn quadrant(s: f64, t: f64) -> (usize, f64, f64, [[f64; 2]; 2]) {
         ),
         (false, true) => (3, 2.0 * (1.0 - t), 2.0 * s, [[0.0, 0.5], [-0.5, 0.0]]),
     }
+}
+
+/// Evaluates `samples` (`(index, s, t)` in the piece) into `out`, refining the piece once
+/// for all of them when it is not regular.
+fn descend(
+    local: Local,
+    piece: Piece,
+    samples: &[(usize, f64, f64)],
+    out: &mut [LimitPoint],
+    depth: usize,
+) -> Result<(), EvalError> {
+    let lev = local.refiner.level(0);
+    let regular = regular_net(lev, &local.points, piece).is_some();
+    let mut rest = Vec::new();
+    for &(n, s, t) in samples {
+        let force = depth >= MAX_DEPTH;
+        if let Some(q) = corner_limit(&local.refiner, &local.points, piece, s, t, force)? {
+            out[n] = q;
+        } else if regular {
+            out[n] = regular_patch(lev, &local.points, piece, s, t).ok_or(EvalError::Internal {
+                what: "regular patch vanished",
+            })?;
+        } else if force {
+            // Within 2^-60 of an irregular vertex: its limit.
+            let (k, _, _, _) = quadrant(s, t);
+            let c = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)][k];
+            out[n] = corner_limit(&local.refiner, &local.points, piece, c.0, c.1, true)?.ok_or(
+                EvalError::Internal {
+                    what: "no limit at the last level",
+                },
+            )?;
+        } else {
+            rest.push((n, s, t));
+        }
+    }
+    if rest.is_empty() {
+        return Ok(());
+    }
+    let mut r = local.refiner;
+    r.refine_uniform(1)?;
+    let pts = PrimvarRefiner::new(&r).interpolate(1, &local.points)?;
+    let lev0 = r.level(0);
+    let corners = lev0.face_vertices(piece.face);
+    let start: usize = (0..piece.face).map(|f| lev0.face_vertices(f).len()).sum();
+    let lev1 = r.level(1);
+    for k in 0..4 {
+        let mut inside = Vec::new();
+        let mut jc = [[0.0; 2]; 2];
+        for &(n, s, t) in &rest {
+            let (q, s2, t2, j) = quadrant(s, t);
+            if q == k {
+                inside.push((n, s2, t2));
+                jc = j;
+            }
+        }
+        if inside.is_empty() {
+            continue;
+        }
+        let fc = (piece.rotation + k) % 4;
+        let child = r
+            .refinement(0)
+            .face_child_faces(piece.face, start, corners.len())
+            .nth(fc)
+            .ok_or(EvalError::Internal {
+                what: "no child face",
+            })?;
+        let vc = r.refinement(0).vertex_child_vertex(corners[fc] as usize) as u32;
+        let rotation = lev1
+            .face_vertices(child)
+            .iter()
+            .position(|&x| x == vc)
+            .ok_or(EvalError::Internal {
+                what: "child face misses its corner",
+            })?;
+        let next = Piece {
+            face: child,
+            rotation,
+            jac: mul(piece.jac, jc),
+        };
+        let sub = extract(&r, lev1, &pts, next)?;
+        let next = Piece {
+            face: sub.face,
+            ..next
+        };
+        descend(sub, next, &inside, out, depth + 1)?;
+    }
+    Ok(())
 }
 
 /// A local mesh: the faces within two rings of a piece, as a refiner of its own.

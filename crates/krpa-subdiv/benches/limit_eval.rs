@@ -1,0 +1,77 @@
+//! Exact limit evaluation against OpenSubdiv's `Bfr::Surface`, in one criterion group per
+//! mesh so that the ratio comes from one run: surface setup plus the evaluation of every
+//! base face on a 9 x 9 grid (positions and first derivatives).
+//!
+//! * `limit_eval_9x9/<mesh>/krpa`: `LimitSurface::new` and `evaluate_grid(face, 9)` for
+//!   every face with a limit surface;
+//! * `limit_eval_9x9/<mesh>/bfr`: `ffi_ref::osd::bfr_eval` at the same 81 locations per face
+//!   (OpenSubdiv's topology refiner, `Bfr::SurfaceFactory` and `Bfr::Surface::Evaluate`).
+//!
+//! Throughput: evaluated points. Meshes: ArmorGuy and T-Rex (Catmull-Clark, edge-only
+//! boundaries, their own creases). The third mesh, a 20 000-triangle Loop torus, is
+//! not here: krpa's exact evaluator is Catmull-Clark only so far.
+//!
+//! Run: `cargo bench -p krpa-subdiv --bench limit_eval -- --warm-up-time 1
+//! --measurement-time 3 [filter]`.
+
+use criterion::{Criterion, Throughput};
+use ffi_ref::{Boundary, Location, MeshSoup, OsdOptions};
+use krpa_scheme::{BoundaryInterpolation, Options, SchemeKind};
+use krpa_subdiv::{LimitSurface, TopologyDescriptor};
+use std::hint::black_box;
+
+fn surface(soup: &MeshSoup) -> LimitSurface {
+    let creases: Vec<[u32; 2]> = soup.creases.iter().map(|c| [c.0, c.1]).collect();
+    let cs: Vec<f32> = soup.creases.iter().map(|c| c.2).collect();
+    let corners: Vec<u32> = soup.corners.iter().map(|c| c.0).collect();
+    let ks: Vec<f32> = soup.corners.iter().map(|c| c.1).collect();
+    let d = TopologyDescriptor::new(soup.num_vertices(), &soup.face_sizes, &soup.face_indices)
+        .with_creases(&creases, &cs)
+        .with_corners(&corners, &ks)
+        .with_holes(&soup.holes);
+    let o = Options::default().with_boundary(BoundaryInterpolation::EdgeOnly);
+    LimitSurface::new(SchemeKind::CatmullClark, o, &d, &soup.positions).expect("surface")
+}
+
+fn krpa_run(soup: &MeshSoup) -> f64 {
+    let s = surface(soup);
+    let mut acc = 0.0;
+    for f in 0..s.num_faces() {
+        if let Ok(g) = s.evaluate_grid(f, 9) {
+            acc += g[40].position[0];
+        }
+    }
+    acc
+}
+
+fn main() {
+    let mut c = Criterion::default().sample_size(10).configure_from_args();
+    let meshes = krpa_testkit::data::production_meshes().expect("meshes");
+    for name in ["T-Rex", "ArmorGuy"] {
+        let Some(sh) = meshes.iter().find(|m| m.name == name) else {
+            continue;
+        };
+        let soup = &sh.soup;
+        let s = surface(soup);
+        let faces: Vec<usize> = (0..s.num_faces()).filter(|&f| s.has_limit(f)).collect();
+        let at: Vec<Location> = faces
+            .iter()
+            .flat_map(|&f| {
+                (0..81).map(move |n| Location {
+                    face: f as u32,
+                    u: (n % 9) as f64 / 8.0,
+                    v: (n / 9) as f64 / 8.0,
+                })
+            })
+            .collect();
+        let o = OsdOptions::catmull_clark(Boundary::EdgeOnly);
+        let mut g = c.benchmark_group(format!("limit_eval_9x9/{name}"));
+        g.throughput(Throughput::Elements(at.len() as u64));
+        g.bench_function("krpa", |b| b.iter(|| black_box(krpa_run(black_box(soup)))));
+        g.bench_function("bfr", |b| {
+            b.iter(|| black_box(ffi_ref::osd::bfr_eval(black_box(soup), &o, &at).expect("bfr")))
+        });
+        g.finish();
+    }
+    c.final_summary();
+}
