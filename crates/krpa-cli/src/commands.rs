@@ -260,14 +260,15 @@ pub fn render(a: &RenderArgs) -> Result<(), CliError> {
     };
     let scene = mesh_scene(&data, &style)
         .map_err(|e| CliError::BadInput(format!("{}: {e}", a.input.display())))?;
-    let bounds = scene.bounds().ok_or_else(|| {
+    scene.bounds().ok_or_else(|| {
         CliError::BadInput(format!(
             "{}: the mesh has no faces to draw",
             a.input.display()
         ))
     })?;
     let (w, h) = a.size;
-    let camera = Camera::fit(bounds, a.view, a.perspective, f64::from(w) / f64::from(h))
+    let aspect = f64::from(w) / f64::from(h);
+    let camera = Camera::fit_points(&scene.drawn_points(), a.view, a.perspective, aspect)
         .map_err(|e| CliError::BadInput(format!("{}: {e}", a.input.display())))?;
     let options = RenderOptions {
         width: w,

@@ -260,6 +260,107 @@ impl Camera {
         Camera::look_at(eye, c, up, projection)
     }
 
+    /// A camera looking from `view` that frames `points` tightly: the target is moved to
+    /// the centre of the points' projected extent and the image is filled to a 4 % margin
+    /// along its tighter side, where [`fit`](Self::fit) frames the bounding sphere of the
+    /// bounding box (loose for flat or elongated objects). Orthographic: the half height is
+    /// the larger of the projected half extents (the horizontal one divided by `aspect`).
+    /// Perspective (30 degree vertical field of view): the eye distance is the smallest
+    /// at which every point is inside the frustum, `max_p (s_p + max(|x_p| / tan_x,
+    /// |y_p| / tan_y))` with `s_p` the point's offset towards the eye.
+    ///
+    /// # Errors
+    /// [`RenderError::NonFinite`] for no points, a non-finite point or aspect; otherwise as
+    /// [`look_at`](Self::look_at).
+    ///
+    /// ```
+    /// use krpa_render::{Camera, View};
+    /// // A flat 4 x 1 strip seen from the front fills the width of a 4:1 image.
+    /// let pts = [[-2.0, -0.5, 0.0], [2.0, -0.5, 0.0], [2.0, 0.5, 0.0], [-2.0, 0.5, 0.0]];
+    /// let cam = Camera::fit_points(&pts, View::FRONT, false, 4.0)?;
+    /// let left = cam.to_screen(pts[0], 400, 100).unwrap();
+    /// let right = cam.to_screen(pts[2], 400, 100).unwrap();
+    /// assert!(left[0] > 0.0 && left[0] < 10.0 && right[0] > 390.0 && right[0] < 400.0);
+    /// # Ok::<(), krpa_render::RenderError>(())
+    /// ```
+    pub fn fit_points(
+        points: &[[f64; 3]],
+        view: View,
+        perspective: bool,
+        aspect: f64,
+    ) -> Result<Camera, RenderError> {
+        if points.is_empty()
+            || !points.iter().all(|&p| finite3(p))
+            || !(aspect.is_finite() && aspect > 0.0)
+        {
+            return Err(RenderError::NonFinite("camera points"));
+        }
+        let mut lo = [f64::INFINITY; 3];
+        let mut hi = [f64::NEG_INFINITY; 3];
+        for p in points {
+            for k in 0..3 {
+                lo[k] = lo[k].min(p[k]);
+                hi[k] = hi[k].max(p[k]);
+            }
+        }
+        // Orientation from the sphere fit; only its axes are used.
+        let base = Camera::fit((lo, hi), view, false, aspect)?;
+        let c = [
+            (lo[0] + hi[0]) / 2.0,
+            (lo[1] + hi[1]) / 2.0,
+            (lo[2] + hi[2]) / 2.0,
+        ];
+        let (right, up, back) = (base.right, base.up, base.forward.map(|x| -x));
+        let (mut x0, mut x1, mut y0, mut y1) = (
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        );
+        for &p in points {
+            let d = sub(p, c);
+            let (x, y) = (dot(d, right), dot(d, up));
+            x0 = x0.min(x);
+            x1 = x1.max(x);
+            y0 = y0.min(y);
+            y1 = y1.max(y);
+        }
+        let (xm, ym) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
+        let target = [
+            c[0] + right[0] * xm + up[0] * ym,
+            c[1] + right[1] * xm + up[1] * ym,
+            c[2] + right[2] * xm + up[2] * ym,
+        ];
+        let half = sub(hi, c);
+        let r = dot(half, half).sqrt().max(1e-9);
+        let margin = 1.04;
+        let (dist, projection) = if perspective {
+            let fov = 30.0f64;
+            let tan_y = (fov / 2.0).to_radians().tan() / margin;
+            let tan_x = tan_y * aspect;
+            let mut d = 0.0f64;
+            for &p in points {
+                let q = sub(p, target);
+                let (x, y, s) = (dot(q, right), dot(q, up), dot(q, back));
+                d = d.max(s + (x.abs() / tan_x).max(y.abs() / tan_y));
+            }
+            // Keep the eye outside the points' box.
+            (
+                d.max(1.5 * r),
+                Projection::Perspective { fov_y_degrees: fov },
+            )
+        } else {
+            let h = ((x1 - x0) / 2.0 / aspect).max((y1 - y0) / 2.0).max(1e-9) * margin;
+            (3.0 * r, Projection::Orthographic { half_height: h })
+        };
+        let eye = [
+            target[0] + back[0] * dist,
+            target[1] + back[1] * dist,
+            target[2] + back[2] * dist,
+        ];
+        Camera::look_at(eye, target, base.up, projection)
+    }
+
     /// The eye position.
     pub fn eye(&self) -> [f64; 3] {
         self.eye

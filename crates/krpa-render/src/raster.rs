@@ -212,6 +212,34 @@ pub struct Scene {
 }
 
 impl Scene {
+    /// Every point the scene draws: the corners of its triangles, the ends of its line
+    /// segments and its points (for [`Camera::fit_points`](crate::Camera::fit_points)).
+    ///
+    /// ```
+    /// use krpa_render::{Points, Rgb, Scene};
+    /// let mut s = Scene::default();
+    /// s.points.push(Points { points: vec![[1.0, 2.0, 3.0]], color: Rgb::RED, radius: 2.0 });
+    /// assert_eq!(s.drawn_points(), vec![[1.0, 2.0, 3.0]]);
+    /// ```
+    pub fn drawn_points(&self) -> Vec<[f64; 3]> {
+        let mut out = Vec::new();
+        for s in &self.surfaces {
+            for t in &s.triangles {
+                out.extend(
+                    t.iter()
+                        .filter_map(|&i| s.positions.get(i as usize).copied()),
+                );
+            }
+        }
+        for l in &self.lines {
+            out.extend(l.segments.iter().flatten().copied());
+        }
+        for p in &self.points {
+            out.extend(p.points.iter().copied());
+        }
+        out
+    }
+
     /// The bounding box of every position, segment end and point, `None` if there are none.
     ///
     /// ```

@@ -154,7 +154,8 @@ fn blobby() -> Result<Output, String> {
     let b = Blobby::new(blobs, 0.42).map_err(err)?;
     let grid = Grid::with_cell_size([-2.4, -2.0, -1.6], [2.4, 2.0, 2.2], 0.07).map_err(err)?;
     let m = polygonize(&b, &grid, &PolygonizeOptions::default()).map_err(err)?;
-    let scene = mesh_scene(&m, Rgb(200, 150, 90));
+    // The front-side blue of the quadrics figure: tan there marks back sides.
+    let scene = mesh_scene(&m, Rgb(95, 150, 205));
     let view = View {
         azimuth: 25.0,
         elevation: 20.0,
@@ -180,7 +181,7 @@ pub fn figures() -> Vec<Figure> {
         Figure {
             stem: "blobby",
             title: "A blobby (metaball) surface",
-            caption: "Four Wyvill soft-object blobs summed and thresholded at 0.42 (krpa-implicit's Blobby, Blob::wyvill), polygonized by marching tetrahedra: where the blobs' supports overlap their fields add and the spheres melt into one another.",
+            caption: "Four Wyvill soft-object blobs summed and thresholded at 0.42 (krpa-implicit's Blobby, Blob::wyvill), polygonized by marching tetrahedra: where the blobs' supports overlap their fields add and the spheres melt into one another. The surface is closed and outward-oriented, so only front sides (blue, as in the quadrics figure) are seen.",
             draw: blobby,
         },
     ]

@@ -438,10 +438,22 @@ fn four_schemes() -> Result<Output, String> {
         refined(&cube, SchemeKind::CatmullClark, 4, false)?,
         refined_own(&cube, crate::Scheme::DooSabin, 4)?,
     ];
-    let mut imgs = Vec::new();
+    let mut scenes = Vec::new();
     for (d, cage) in panels.iter().zip([&tri, &tri, &cube, &cube]) {
-        let scene = with_cage(smooth_scene(d)?, cage);
-        imgs.push(panel(&scene, CUBE_FRAME, CUBE_VIEW, (260, 240))?);
+        scenes.push(with_cage(smooth_scene(d)?, cage));
+    }
+    // One frame for all four, large enough for the interpolating butterfly, which bulges
+    // outside the cube between its corners.
+    let mut frame = CUBE_FRAME;
+    for b in scenes.iter().filter_map(|s| s.bounds()) {
+        for k in 0..3 {
+            frame.0[k] = frame.0[k].min(b.0[k]);
+            frame.1[k] = frame.1[k].max(b.1[k]);
+        }
+    }
+    let mut imgs = Vec::new();
+    for scene in &scenes {
+        imgs.push(panel(scene, frame, CUBE_VIEW, (260, 240))?);
     }
     grid_png(&imgs, 4)
 }

@@ -155,10 +155,21 @@ pub fn panel(
     krpa_render::render(scene, &cam, &opts).map_err(|e| e.to_string())
 }
 
-/// A panel fitted to the scene's own bounds.
-pub fn own_panel(scene: &Scene, view: View, size: (u32, u32)) -> Result<Image, String> {
-    let frame = scene.bounds().ok_or("empty scene")?;
-    panel(scene, frame, view, size)
+/// A panel framing the scene's own points tightly (`Camera::fit_points`).
+pub fn own_panel(scene: &Scene, view: View, (w, h): (u32, u32)) -> Result<Image, String> {
+    let cam = Camera::fit_points(
+        &scene.drawn_points(),
+        view,
+        true,
+        f64::from(w) / f64::from(h),
+    )
+    .map_err(|e| e.to_string())?;
+    let opts = RenderOptions {
+        width: w,
+        height: h,
+        ..Default::default()
+    };
+    krpa_render::render(scene, &cam, &opts).map_err(|e| e.to_string())
 }
 
 /// Panels side by side (`cols` per row) as one PNG.
