@@ -40,7 +40,9 @@ mod real;
 
 pub use homogeneous::Homogeneous;
 pub use interval::{Interval, IntervalError};
-pub use linear::{Coordinates, Cross, Euclidean, Linear, affine_combination, bounding_box};
+pub use linear::{
+    Coordinates, Cross, Euclidean, LengthMismatch, Linear, affine_combination, bounding_box,
+};
 pub use real::Real;
 
 /// Re-export of `num-traits`, whose `Float` trait supplies the methods of [`Real`].

@@ -47,27 +47,56 @@ pub trait Linear: Copy + Debug + PartialEq + Send + Sync + 'static {
 
 use num_traits::One;
 
+/// Why [`affine_combination`] could not combine: one weight per point is needed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LengthMismatch {
+    /// Number of points given.
+    pub points: usize,
+    /// Number of weights given.
+    pub weights: usize,
+}
+
+impl core::fmt::Display for LengthMismatch {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        write!(
+            f,
+            "{} points but {} weights (one weight per point is needed)",
+            self.points, self.weights
+        )
+    }
+}
+
+impl std::error::Error for LengthMismatch {}
+
 /// The weighted sum `sum_i w_i p_i` (an affine combination when the weights sum to one).
 ///
-/// Returns `None` when the slices have different lengths.
+/// # Errors
+/// [`LengthMismatch`] when the slices have different lengths (a bad input, hence a
+/// `Result`; krpa returns `Option` only where "no value" is a normal answer with a single
+/// reason, as for [`bounding_box`] of no points).
 ///
 /// ```
-/// use krpa_core::affine_combination;
+/// use krpa_core::{LengthMismatch, affine_combination};
 /// let p = [[0.0_f64, 0.0], [2.0, 0.0], [0.0, 2.0]];
-/// let c = affine_combination(&p, &[0.5, 0.25, 0.25]).unwrap();
+/// let c = affine_combination(&p, &[0.5, 0.25, 0.25])?;
 /// assert_eq!(c, [0.5, 0.5]);
-/// assert!(affine_combination(&p, &[1.0]).is_none());
+/// assert_eq!(affine_combination(&p, &[1.0]), Err(LengthMismatch { points: 3, weights: 1 }));
+/// # Ok::<(), LengthMismatch>(())
 /// ```
-pub fn affine_combination<P: Linear>(points: &[P], weights: &[P::Scalar]) -> Option<P> {
+pub fn affine_combination<P: Linear>(
+    points: &[P],
+    weights: &[P::Scalar],
+) -> Result<P, LengthMismatch> {
     if points.len() != weights.len() {
-        return None;
+        return Err(LengthMismatch {
+            points: points.len(),
+            weights: weights.len(),
+        });
     }
-    Some(
-        points
-            .iter()
-            .zip(weights)
-            .fold(P::zero(), |acc, (p, w)| acc.add_scaled(*p, *w)),
-    )
+    Ok(points
+        .iter()
+        .zip(weights)
+        .fold(P::zero(), |acc, (p, w)| acc.add_scaled(*p, *w)))
 }
 
 /// A [`Linear`] type with a Euclidean inner product.
