@@ -35,6 +35,7 @@ pub mod differential;
 pub mod edit;
 pub mod ffd;
 pub mod nurbs;
+pub mod obj_freeform;
 pub mod tessellate;
 pub mod volume;
 
