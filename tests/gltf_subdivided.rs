@@ -11,7 +11,10 @@ use krpa::scheme::{Options, SchemeKind};
 use krpa::subdiv::{PrimvarRefiner, Refiner, TopologyDescriptor};
 use krpa_testkit::data::data_path;
 
-fn read(bytes: &[u8]) -> (Vec<[f32; 3]>, Vec<[f32; 3]>, Vec<[f32; 2]>, Vec<u32>) {
+/// Positions, normals, texture coordinates and indices as a glTF reader sees them.
+type Read = (Vec<[f32; 3]>, Vec<[f32; 3]>, Vec<[f32; 2]>, Vec<u32>);
+
+fn read(bytes: &[u8]) -> Read {
     use base64_free::decode;
     let doc = gltf::Gltf::from_slice(bytes).unwrap();
     let buffer = match doc.blob.clone() {
