@@ -198,6 +198,37 @@ fn bicubic_bezier() -> Result<Output, String> {
     grid_png(&[own_panel(&scene, view, (480, 400))?], 1)
 }
 
+/// Newell's teapot: the 32 bicubic Bezier patches of `teapot.obj` (OBJ free-form surfaces)
+/// read by krpa-patch's `obj_freeform`, each tessellated on a 17 x 17 grid.
+fn teapot() -> Result<Output, String> {
+    let ff =
+        krpa_patch::obj_freeform::parse_obj_freeform(include_str!("teapot.obj")).map_err(err)?;
+    if ff.surfaces.len() != 32 {
+        return Err(format!(
+            "teapot.obj holds {} surfaces, not 32",
+            ff.surfaces.len()
+        ));
+    }
+    let mut scene = Scene::default();
+    for s in &ff.surfaces {
+        let krpa_patch::obj_freeform::FreeFormSurface::BSpline(s) = s else {
+            return Err("teapot.obj: a rational patch".to_string());
+        };
+        let t = tessellate_grid(s, 17, 17).map_err(err)?;
+        scene.surfaces.push(shaded(&t, FACE));
+        scene.lines.push(polylines(
+            &iso_lines(&t.positions, 17, 17, 16, 16),
+            Rgb(60, 90, 130),
+            0.6,
+        ));
+    }
+    let view = View {
+        azimuth: 35.0,
+        elevation: 25.0,
+    };
+    grid_png(&[own_panel(&scene, view, (560, 380))?], 1)
+}
+
 /// Heights of the 4 x 5 B-spline control grid.
 const BSPLINE_Z: [[f64; 5]; 4] = [
     [0.0, 0.3, 0.6, 0.3, 0.0],
@@ -393,6 +424,12 @@ fn ffd() -> Result<Output, String> {
 /// The parametric surface figures.
 pub fn figures() -> Vec<Figure> {
     vec![
+        Figure {
+            stem: "teapot",
+            title: "Newell's teapot: 32 bicubic Bezier patches",
+            caption: "Martin Newell's 1975 teapot, the published 306 control points and 32 patches, stored in the repository as OBJ free-form surfaces (cstype bezier, deg 3 3) and read by krpa-patch's obj_freeform into B-spline surfaces; each patch tessellated on a 17 x 17 grid (tessellate_grid) and shaded, patch boundaries drawn. The lid and bottom patches have a degenerate edge (one point repeated), where their normals come from a nudged parameter.",
+            draw: teapot,
+        },
         Figure {
             stem: "sphere_frame",
             title: "A parametric sphere with iso-parametric curves and a UV frame with its normal",
