@@ -14,7 +14,6 @@ use krpa_subdiv::{PrimvarRefiner, Refiner, TopologyDescriptor};
 use krpa_testkit::compare::{compare_meshes, compare_points};
 use krpa_testkit::{Boundary, Creasing, TriangleWeights, data as testdata};
 
-
 fn krpa(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_krpa"))
         .args(args)
@@ -32,7 +31,9 @@ fn stderr(o: &Output) -> String {
 
 /// A test-data path (`tests/data/...`) as a string argument.
 fn data(rel: &str) -> String {
-    krpa_testkit::data::data_path(rel).to_string_lossy().into_owned()
+    krpa_testkit::data::data_path(rel)
+        .to_string_lossy()
+        .into_owned()
 }
 
 fn osd_shapes() -> Vec<PathBuf> {

@@ -14,9 +14,7 @@ fn check(name: &str) {
 }
 
 fn check_with(name: &str, creasing: Creasing) {
-    let path = data::data_dir()
-        .join("meshes")
-        .join(format!("{name}.obj"));
+    let path = data::data_dir().join("meshes").join(format!("{name}.obj"));
     let shape = data::load_obj(&path).expect("production mesh");
     assert!(
         shape.soup.num_faces() > 700,

@@ -26,8 +26,8 @@
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
 
 pub mod compare;
-pub mod shapes;
 pub mod data;
+pub mod shapes;
 mod soup;
 pub mod strategies;
 
