@@ -16,7 +16,10 @@ fn krpa(args: &[&str], stdin: Option<&[u8]>) -> Output {
     let mut child = c.spawn().unwrap();
     let mut input = child.stdin.take().unwrap();
     if let Some(b) = stdin {
-        input.write_all(b).unwrap();
+        // A run that fails before reading its input closes the pipe: not an error here.
+        if let Err(e) = input.write_all(b) {
+            assert_eq!(e.kind(), std::io::ErrorKind::BrokenPipe, "{e}");
+        }
     }
     drop(input);
     child.wait_with_output().unwrap()
