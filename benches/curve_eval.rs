@@ -23,8 +23,7 @@
 //!   like curvo's evaluator), in chunks of 1024 parameters into a stack buffer that is then
 //!   summed. `krpa_evaluator` (the NURBS point groups) is the span-caching
 //!   [`NurbsCurve::evaluator`], one per pass like curvo's, whose `points` tries the cached
-//!   span and the next ones before any search and evaluates two parameters of one span side
-//!   by side (bit for bit the results of `eval`).
+//!   span and the next four before any search (bit for bit the results of `eval`).
 //! * curvo: one `evaluator()` per pass over the parameters (it caches the last knot span),
 //!   `point_at` for points and `rational_derivatives(t, 1)` (point and derivative from one
 //!   basis pass) for `_d1`.

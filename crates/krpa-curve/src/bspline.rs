@@ -80,62 +80,6 @@ fn basis_cubic<S: Real>(k: &[S], span: usize, u: S) -> [S; 4] {
     ]
 }
 
-/// [`basis_cubic`] at two parameters of one span, lane by lane: every operation of
-/// [`cubic_setup`], [`cubic_level2`] and [`basis_cubic`] is done for both parameters next
-/// to each other (so the results are the same bits as two calls, and the twelve divisions
-/// pair up), for the span-caching evaluator.
-#[inline(always)]
-pub(crate) fn basis_cubic_pair<S: Real>(k: &[S], span: usize, u: [S; 2]) -> ([S; 4], [S; 4]) {
-    let kk = &k[span - 2..span + 4];
-    let one = S::one();
-    // `[e(0), e(1)]`: one expression for both lanes.
-    macro_rules! lane {
-        ($i:ident => $e:expr) => {
-            [
-                {
-                    let $i = 0;
-                    $e
-                },
-                {
-                    let $i = 1;
-                    $e
-                },
-            ]
-        };
-    }
-    let l0 = lane!(i => u[i] - kk[2]);
-    let l1 = lane!(i => u[i] - kk[1]);
-    let l2 = lane!(i => u[i] - kk[0]);
-    let r0 = lane!(i => kk[3] - u[i]);
-    let r1 = lane!(i => kk[4] - u[i]);
-    let r2 = lane!(i => kk[5] - u[i]);
-    let inv0 = lane!(i => one / (r0[i] + l0[i]));
-    let inv1 = lane!(i => one / (r0[i] + l1[i]));
-    let inv2 = lane!(i => one / (r1[i] + l0[i]));
-    let inv3 = lane!(i => one / (r0[i] + l2[i]));
-    let inv4 = lane!(i => one / (r1[i] + l1[i]));
-    let inv5 = lane!(i => one / (r2[i] + l0[i]));
-    let a0 = lane!(i => r0[i] * inv0[i]);
-    let a1 = lane!(i => l0[i] * inv0[i]);
-    let s0 = lane!(i => a0[i] * inv1[i]);
-    let s1 = lane!(i => a1[i] * inv2[i]);
-    let b0 = lane!(i => r0[i] * s0[i]);
-    let b1 = lane!(i => l1[i] * s0[i] + r1[i] * s1[i]);
-    let b2 = lane!(i => l0[i] * s1[i]);
-    let t0 = lane!(i => b0[i] * inv3[i]);
-    let t1 = lane!(i => b1[i] * inv4[i]);
-    let t2 = lane!(i => b2[i] * inv5[i]);
-    let out = |i: usize| {
-        [
-            r0[i] * t0[i],
-            l2[i] * t0[i] + r1[i] * t1[i],
-            l1[i] * t1[i] + r2[i] * t2[i],
-            l0[i] * t2[i],
-        ]
-    };
-    (out(0), out(1))
-}
-
 /// [`basis_cubic`] and the first derivatives from the same last level, as
 /// [`basis_d1_fixed`]: `N'_j = 3 (t_{j-1} - t_j)` with `t_{-1} = t_3 = 0`.
 #[inline(always)]
@@ -198,7 +142,7 @@ macro_rules! by_degree {
 
 /// `b` (of length 4) as an `[S; N]`; only called when `N == 4`.
 #[inline(always)]
-pub(crate) fn widen<S: Real, const N: usize>(b: [S; 4]) -> [S; N] {
+fn widen<S: Real, const N: usize>(b: [S; 4]) -> [S; N] {
     core::array::from_fn(|i| b[i])
 }
 

@@ -3,14 +3,13 @@
 //!
 //! [`BSplineCurve::eval`] finds the knot span of every parameter by binary search (*The
 //! NURBS Book* A2.1). An evaluator remembers the span of the previous parameter and tries
-//! it and the next few spans first, so a sorted sweep does no search at all; and it
-//! evaluates two parameters of one span side by side, in the same operations as `eval`, so
-//! the two chains of divisions of the cubic basis overlap (and pair up in vector
-//! registers). The results are **bit for bit** those of [`BSplineCurve::eval`] and
-//! [`NurbsCurve::eval`]: the span is the same (the unique non-empty span holding the
-//! parameter, or the clamped ends as `eval` has them) and so is every floating-point
-//! operation after it. Parameters in any order are fine; only the speed depends on their
-//! coherence.
+//! it and the next few spans first, so a sorted sweep does no search at all (and takes no
+//! mispredicted branch inside one). The results are **bit for bit** those of
+//! [`BSplineCurve::eval`] and [`NurbsCurve::eval`]: the span is the same (the unique
+//! non-empty span holding the parameter, or the clamped ends as `eval` has them) and so is
+//! every floating-point operation after it. Parameters in any order are fine; only the
+//! speed depends on their coherence. (Evaluating two parameters of one span side by side,
+//! to overlap their divisions, was measured slower on the project machine and dropped.)
 
 use crate::{BSplineCurve, CurveError, NurbsCurve};
 use krpa_core::Homogeneous;
@@ -128,8 +127,8 @@ impl<P: Linear> BSplineEvaluator<'_, P> {
         Ok(())
     }
 
-    /// Calls `f(i, C(params[i]))` for every parameter, two at a time where they share a
-    /// span (degrees 1 to 3; higher degrees one at a time).
+    /// Calls `f(i, C(params[i]))` for every parameter (degrees 1 to 3 on the stack-only
+    /// basis of `eval`; higher degrees through `eval` itself).
     #[inline(always)]
     pub(crate) fn visit(&mut self, params: &[P::Scalar], f: impl FnMut(usize, P)) {
         match self.curve.degree() {
@@ -149,44 +148,13 @@ impl<P: Linear> BSplineEvaluator<'_, P> {
     fn visit_fixed<const N: usize>(&mut self, params: &[P::Scalar], mut f: impl FnMut(usize, P)) {
         let k = self.curve.knots();
         let pts = self.curve.control_points();
-        let mut i = 0;
-        while i + 1 < params.len() {
-            let (u0, s0) = locate(k, N - 1, self.span, params[i]);
-            let (u1, s1) = locate(k, N - 1, s0, params[i + 1]);
-            self.span = s1;
-            if s0 == s1 {
-                // One span: the two evaluations are independent, side by side.
-                let (b0, b1) = basis_pair::<P::Scalar, N>(k, s0, u0, u1);
-                let w = &pts[s0 + 1 - N..=s0];
-                f(i, weighted::<P, N>(w, &b0));
-                f(i + 1, weighted::<P, N>(w, &b1));
-            } else {
-                let b0 = crate::bspline::basis_fixed::<P::Scalar, N>(k, s0, u0);
-                f(i, weighted::<P, N>(&pts[s0 + 1 - N..=s0], &b0));
-                let b1 = crate::bspline::basis_fixed::<P::Scalar, N>(k, s1, u1);
-                f(i + 1, weighted::<P, N>(&pts[s1 + 1 - N..=s1], &b1));
-            }
-            i += 2;
-        }
-        if i < params.len() {
-            f(i, self.point_fixed::<N>(params[i]));
+        for (i, &u) in params.iter().enumerate() {
+            let (u, span) = locate(k, N - 1, self.span, u);
+            self.span = span;
+            let b = crate::bspline::basis_fixed::<P::Scalar, N>(k, span, u);
+            f(i, weighted::<P, N>(&pts[span + 1 - N..=span], &b));
         }
     }
-}
-
-/// The basis of two parameters of one span, each computed exactly as
-/// [`crate::bspline::basis_fixed`] does (the same operations in the same order, so the
-/// same bits), written lane by lane so that the compiler can pair them.
-#[inline(always)]
-fn basis_pair<S: Real, const N: usize>(k: &[S], span: usize, u0: S, u1: S) -> ([S; N], [S; N]) {
-    if N == 4 {
-        let (a, b) = crate::bspline::basis_cubic_pair(k, span, [u0, u1]);
-        return (crate::bspline::widen(a), crate::bspline::widen(b));
-    }
-    (
-        crate::bspline::basis_fixed::<S, N>(k, span, u0),
-        crate::bspline::basis_fixed::<S, N>(k, span, u1),
-    )
 }
 
 /// `sum_j b_j P_j` as `eval` forms it: scale and add, left to right.

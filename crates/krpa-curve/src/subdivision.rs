@@ -97,6 +97,9 @@ fn check_count(
     Ok(())
 }
 
+/// The most averaging steps `degree x output points x levels` of [`lane_riesenfeld`].
+const MAX_AVERAGING_STEPS: usize = 1 << 32;
+
 fn half<S: Real>() -> S {
     S::from_f64(0.5)
 }
@@ -160,7 +163,9 @@ fn lr_round<P: Linear>(points: &[P], kind: PolygonKind, degree: usize, out: &mut
 ///
 /// Errors: [`CurveError::InvalidDegree`] when `degree == 0` or, for an open polygon,
 /// `n < degree + 1`; [`CurveError::TooFewPoints`] for a closed polygon of fewer than 3
-/// points; [`CurveError::InvalidArgument`] when the result would not fit in memory.
+/// points; [`CurveError::InvalidArgument`] when the result would not fit in memory, or the
+/// `degree x points x levels` averaging steps exceed 2^32 (closed polygons take any
+/// degree, so this bounds the time).
 ///
 /// Reference: Lane and Riesenfeld, *IEEE PAMI* 2(1), 1980.
 ///
@@ -178,11 +183,23 @@ pub fn lane_riesenfeld<P: Linear>(
     levels: usize,
 ) -> Result<Vec<P>, CurveError> {
     let n = points.len();
-    if degree == 0 || (kind == PolygonKind::Open && n < degree + 1) {
+    if degree == 0 || (kind == PolygonKind::Open && n <= degree) {
         return Err(CurveError::InvalidDegree { degree, points: n });
     }
-    check_count("Lane-Riesenfeld subdivision", n, kind, degree + 1)?;
+    check_count(
+        "Lane-Riesenfeld subdivision",
+        n,
+        kind,
+        degree.saturating_add(1),
+    )?;
     let len = output_len::<P>(n, degree, kind, levels)?;
+    // Each level makes `degree` averaging passes over at most `2 len` points: a closed
+    // polygon takes any degree, so bound the work instead (usize::MAX passes never end).
+    if degree.saturating_mul(len).saturating_mul(levels) > MAX_AVERAGING_STEPS {
+        return Err(CurveError::InvalidArgument(format!(
+            "Lane-Riesenfeld subdivision of degree {degree} to {len} points in {levels} levels would take more than {MAX_AVERAGING_STEPS} averaging steps"
+        )));
+    }
     Ok(refine_levels(points, len, levels, |cur, next| {
         lr_round(cur, kind, degree, next);
     }))

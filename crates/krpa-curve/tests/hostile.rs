@@ -272,3 +272,27 @@ fn arc_length_with_one_huge_control_point_converges() {
     assert!(l >= poly * (1.0 - 1e-12), "{l} vs polyline {poly}");
     assert!((l - poly).abs() <= 1e-8 * l, "{l} vs polyline {poly}");
 }
+
+#[test]
+fn lane_riesenfeld_with_huge_degree_is_an_error() {
+    use krpa_curve::{PolygonKind, lane_riesenfeld};
+    // Open: `degree + 1` wrapped to 0 (a panic in debug builds). Closed: usize::MAX
+    // averaging rounds per level, a hang (found by this very test).
+    for kind in [PolygonKind::Open, PolygonKind::Closed] {
+        let e = lane_riesenfeld(&[0.0_f64, 1.0, 2.0], kind, usize::MAX, 1).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                CurveError::InvalidDegree { .. } | CurveError::InvalidArgument(_)
+            ),
+            "{e:?}"
+        );
+    }
+    // Closed polygons still take any reasonable degree.
+    assert_eq!(
+        lane_riesenfeld(&[0.0_f64, 1.0, 2.0], PolygonKind::Closed, 7, 1)
+            .unwrap()
+            .len(),
+        6
+    );
+}
