@@ -11,7 +11,8 @@ use crate::mutate::{ByteInput, byte_input};
 use krpa_basis::KnotVector;
 use krpa_core::Interval;
 use krpa_curve::{
-    BSplineCurve, BezierCurve, HermiteSpline, NurbsCurve, ParametricCurve, nearest_point,
+    BSplineCurve, BezierCurve, HermiteSpline, NurbsCurve, ParametricCurve, PolygonKind, chaikin,
+    cubic_bspline_subdivision, four_point_subdivision, lane_riesenfeld, nearest_point,
     total_arc_length,
 };
 use krpa_mesh::obj::ObjData;
@@ -54,8 +55,8 @@ pub enum Target {
     /// sqrt(3), Doo-Sabin, butterfly, mid-edge and Kobbelt.
     Subdiv,
     /// Bezier, B-spline, NURBS and Hermite curve constructors with hostile sizes and values,
-    /// then evaluation, derivatives, splitting, elevation, knot insertion, arc length and
-    /// nearest points.
+    /// then evaluation, derivatives, splitting, elevation, knot insertion, arc length,
+    /// nearest points and the curve subdivision rules.
     Curve,
     /// Bezier, B-spline, NURBS and analytic surface constructors, evaluation, and grid and
     /// adaptive tessellation under a small memory budget.
@@ -575,6 +576,15 @@ fn check_curve(k: &CurveCase) -> Result<(), String> {
     ok_or_typed(KnotVector::<f64>::periodic(k.times, k.degree))?;
     if let Some(h) = ok_or_typed(HermiteSpline::catmull_rom(k.points.clone()))? {
         exercise_curve(&h, &k.params, modest)?;
+    }
+    // Curve subdivision: hostile degrees, a few levels (the output doubles per level).
+    let levels = k.times % 6;
+    for kind in [PolygonKind::Open, PolygonKind::Closed] {
+        ok_or_typed(lane_riesenfeld(&k.points, kind, k.degree, levels))?;
+        ok_or_typed(chaikin(&k.points, kind, levels))?;
+        ok_or_typed(cubic_bspline_subdivision(&k.points, kind, levels))?;
+        let w = k.weights.first().copied().unwrap_or(0.0625);
+        ok_or_typed(four_point_subdivision(&k.points, kind, w, levels))?;
     }
     Ok(())
 }
