@@ -10,6 +10,7 @@
 use krpa::curve::{ParametricCurve, nurbs_circle};
 use krpa::render::svg::{Style, Svg};
 use krpa::render::{Rgb, write_atomically};
+use std::io::Write;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let out = std::env::args()
@@ -41,7 +42,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let curve: Vec<[f64; 2]> = samples.into_iter().map(to_svg).collect();
     svg.polyline(&curve, &Style::stroke(Rgb::BLUE, 2.0));
     let path = out.join("nurbs_circle.svg");
-    write_atomically(&path, svg.finish().as_bytes())?;
+    let text = svg.finish();
+    write_atomically(&path, |w| w.write_all(text.as_bytes()))?;
     println!(
         "{}: 9 control points, largest radial error {worst:e}",
         path.display()

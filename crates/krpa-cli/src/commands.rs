@@ -11,7 +11,7 @@ use krpa_render::mesh::{MeshStyle, mesh_scene};
 use krpa_render::{Camera, RenderOptions, Rgb, View};
 
 use crate::engine;
-use crate::meshio::{Format, read_mesh, write_file, write_mesh};
+use crate::meshio::{Format, read_mesh, write_file, write_mesh, write_mesh_with};
 use crate::own;
 use crate::{Boundary, CliError, Creasing, Scheme};
 
@@ -162,12 +162,28 @@ fn drop_holes(d: &mut ObjData) {
     d.face_vertices = corners;
 }
 
-/// Reads any format and writes any format; after writing, says on stderr what the target
-/// could not hold.
-pub fn convert(input: &Path, output: &Path) -> Result<(), CliError> {
+/// Says on stderr that `--precision f32` does nothing for a target other than OBJ (the
+/// binary formats hold their own float width; OFF and ASCII PLY print shortest decimals).
+fn note_precision(target: Format, precision: krpa_mesh::Precision) {
+    if precision != krpa_mesh::Precision::Shortest && target != Format::Obj {
+        eprintln!(
+            "krpa: note: --precision applies to OBJ output; {} is written as usual",
+            target.name().to_ascii_uppercase()
+        );
+    }
+}
+
+/// Reads any format and writes any format (OBJ floats at `precision`); after writing, says
+/// on stderr what the target could not hold.
+pub fn convert(
+    input: &Path,
+    output: &Path,
+    precision: krpa_mesh::Precision,
+) -> Result<(), CliError> {
     let target = Format::of(output)?;
     let (data, _) = read_mesh(input)?;
-    write_mesh(output, &data)?;
+    write_mesh_with(output, &data, precision)?;
+    note_precision(target, precision);
     let lost = target.cannot_hold(&data);
     if !lost.is_empty() {
         eprintln!(
@@ -188,8 +204,13 @@ pub fn convert(input: &Path, output: &Path) -> Result<(), CliError> {
 /// `krpa triangulate`: every polygon cut into triangles by the half-edge mesh's
 /// [`SurfaceMesh::triangulate`](krpa_mesh::SurfaceMesh::triangulate) (fan or ear
 /// clipping); tags on existing edges and vertices are kept, new diagonals are smooth.
-pub fn triangulate(input: &Path, output: &Path, ears: bool) -> Result<(), CliError> {
-    Format::of(output)?;
+pub fn triangulate(
+    input: &Path,
+    output: &Path,
+    ears: bool,
+    precision: krpa_mesh::Precision,
+) -> Result<(), CliError> {
+    let target = Format::of(output)?;
     let (data, _) = read_mesh(input)?;
     let (mut mesh, _) =
         krpa_mesh::SurfaceMesh::from_obj(&data, Default::default()).map_err(crate::meshio::bad)?;
@@ -202,7 +223,9 @@ pub fn triangulate(input: &Path, output: &Path, ears: bool) -> Result<(), CliErr
     for f in faces {
         mesh.triangulate(f, method).map_err(crate::meshio::bad)?;
     }
-    write_mesh(output, &mesh.to_obj())
+    write_mesh_with(output, &mesh.to_obj(), precision)?;
+    note_precision(target, precision);
+    Ok(())
 }
 
 /// Arguments of `krpa render`.

@@ -108,6 +108,24 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand, ValueEnum};
 use krpa_render::View;
 
+/// `--precision` of the OBJ writer (krpa-mesh's [`krpa_mesh::Precision`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum PrecisionArg {
+    /// The shortest decimal that reads back as the same f64.
+    Shortest,
+    /// The shortest decimal that reads back as the same f32.
+    F32,
+}
+
+impl From<PrecisionArg> for krpa_mesh::Precision {
+    fn from(p: PrecisionArg) -> Self {
+        match p {
+            PrecisionArg::Shortest => krpa_mesh::Precision::Shortest,
+            PrecisionArg::F32 => krpa_mesh::Precision::F32,
+        }
+    }
+}
+
 /// A failure, with the exit code it maps to.
 #[derive(Debug)]
 pub enum CliError {
@@ -282,6 +300,10 @@ The output is the last level: its faces (hole faces stay, tagged `t hole`, as Op
         /// Output mesh (.obj, .off, .ply, .stl, .gltf or .glb; `-` with --format; .ply is ASCII
         /// for small meshes, binary for large).
         output: PathBuf,
+        /// Digits of the OBJ output's floats: `shortest` reads back as the same f64 (up to 17
+        /// significant digits), `f32` as the same f32 (up to 9; about half the bytes).
+        #[arg(long, value_enum, default_value_t = PrecisionArg::Shortest)]
+        precision: PrecisionArg,
     },
     /// Cut every polygon of a mesh into triangles.
     Triangulate {
@@ -289,6 +311,9 @@ The output is the last level: its faces (hole faces stay, tagged `t hole`, as Op
         input: PathBuf,
         /// Output mesh (by extension; `-` with --format).
         output: PathBuf,
+        /// Digits of the OBJ output's floats (as for `krpa convert`).
+        #[arg(long, value_enum, default_value_t = PrecisionArg::Shortest)]
+        precision: PrecisionArg,
         /// Ear clipping in the plane of each face (for non-convex polygons) instead of fans
         /// from the first corner.
         #[arg(long)]
@@ -357,12 +382,17 @@ fn run(cli: Cli) -> Result<(), CliError> {
             output,
         }),
         Command::Info { input, json } => info::info(&input, json),
-        Command::Convert { input, output } => commands::convert(&input, &output),
+        Command::Convert {
+            input,
+            output,
+            precision,
+        } => commands::convert(&input, &output, precision.into()),
         Command::Triangulate {
             input,
             output,
+            precision,
             ears,
-        } => commands::triangulate(&input, &output, ears),
+        } => commands::triangulate(&input, &output, ears, precision.into()),
         Command::Render {
             input,
             output,

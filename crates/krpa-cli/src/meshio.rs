@@ -5,14 +5,14 @@ use std::io::{Read, Write};
 use std::path::Path;
 use std::sync::OnceLock;
 
-use krpa_mesh::MeshError;
 use krpa_mesh::formats::{
     PlyEncoding, parse_off, read_ply_from, read_ply_limited, write_off, write_off_file, write_ply,
     write_ply_file,
 };
 use krpa_mesh::gltf::{write_glb, write_glb_file, write_gltf, write_gltf_file};
-use krpa_mesh::obj::{ObjData, parse_obj_bytes, write_obj, write_obj_file};
+use krpa_mesh::obj::{ObjData, parse_obj_bytes, write_obj_file_with, write_obj_with};
 use krpa_mesh::stl::{parse_stl, write_stl, write_stl_file};
+use krpa_mesh::{MeshError, Precision};
 
 use crate::CliError;
 
@@ -194,14 +194,20 @@ pub fn write_file(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
 
 /// Streams a mesh in the format of `path` (or `--format` for `-`) into its temporary file and
 /// renames it into place. PLY is ASCII for small meshes and binary little-endian for large
-/// ones ([`PlyEncoding::for_data`]); STL is written binary.
+/// ones ([`PlyEncoding::for_data`]); STL is written binary. OBJ floats are the shortest
+/// decimals that read back as the same f64.
 pub fn write_mesh(path: &Path, data: &ObjData) -> Result<(), CliError> {
+    write_mesh_with(path, data, Precision::Shortest)
+}
+
+/// [`write_mesh`] with OBJ floats at `precision` (the other formats ignore it).
+pub fn write_mesh_with(path: &Path, data: &ObjData, precision: Precision) -> Result<(), CliError> {
     let format = Format::of(path)?;
     let result = if is_stdio(path) {
         // StdoutSink never fails; its error is reported by `main`.
         let mut out = std::io::BufWriter::new(crate::StdoutSink);
         let r = match format {
-            Format::Obj => write_obj(&mut out, data),
+            Format::Obj => write_obj_with(&mut out, data, precision),
             Format::Off => write_off(&mut out, data),
             Format::Ply => write_ply(&mut out, data, PlyEncoding::for_data(data)),
             Format::Stl => write_stl(&mut out, data, true),
@@ -212,7 +218,7 @@ pub fn write_mesh(path: &Path, data: &ObjData) -> Result<(), CliError> {
         r
     } else {
         match format {
-            Format::Obj => write_obj_file(path, data),
+            Format::Obj => write_obj_file_with(path, data, precision),
             Format::Off => write_off_file(path, data),
             Format::Ply => write_ply_file(path, data, PlyEncoding::for_data(data)),
             Format::Stl => write_stl_file(path, data, true),

@@ -375,3 +375,80 @@ fn info_of_a_bowtie_vertex_with_40k_fans() {
     assert_eq!(v["components"], n);
     assert_eq!(v["faces"], n);
 }
+
+/// Runs `krpa ARGS` writing into `out_dir`, sends SIGTERM as soon as one of its temporary
+/// files (`.NAME.PID.tmp`) appears there, and checks that the process ends by the signal and
+/// leaves no temporary file. Returns whether the signal came while that file was being
+/// written (its target never appeared), so the caller can retry until the write itself was
+/// interrupted; `None` when the command finished before any temporary file was seen.
+fn sigterm_at_first_temporary(args: &[&str], out_dir: &Path) -> Option<bool> {
+    let mut child = krpa()
+        .args(args)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("spawn krpa");
+    let suffix = format!(".{}.tmp", child.id());
+    let start = Instant::now();
+    let mut target = None;
+    while target.is_none() && start.elapsed() < Duration::from_secs(300) {
+        if child.try_wait().expect("try_wait").is_some() {
+            return None;
+        }
+        if let Ok(entries) = std::fs::read_dir(out_dir) {
+            target = entries
+                .filter_map(|e| e.ok())
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .find_map(|n| {
+                    n.strip_suffix(&suffix)
+                        .and_then(|n| n.strip_prefix('.'))
+                        .map(str::to_owned)
+                });
+        }
+    }
+    let target = target?;
+    let signal = |name: &str| {
+        let ok = Command::new("kill")
+            .arg(format!("-{name}"))
+            .arg(child.id().to_string())
+            .status()
+            .expect("kill");
+        assert!(ok.success(), "kill -{name}");
+    };
+    // Freeze it, so that the signal handler and the writer start again together, with
+    // SIGTERM pending, while the file is being written.
+    signal("STOP");
+    std::thread::sleep(Duration::from_millis(20));
+    let in_flight = out_dir.join(format!(".{target}{suffix}")).exists();
+    signal("TERM");
+    signal("CONT");
+    let status = child.wait().expect("wait");
+    let left = temporaries(out_dir);
+    if status.signal() != Some(15) {
+        // It finished between the last look and the signal: nothing was cut short.
+        assert!(status.success(), "{args:?}: {status:?}");
+        assert!(left.is_empty(), "{args:?} left {left:?}");
+        return Some(false);
+    }
+    assert!(left.is_empty(), "{args:?}: SIGTERM left {left:?}");
+    Some(in_flight && !out_dir.join(target).exists())
+}
+
+/// SIGTERM during `krpa gallery`: its files (like `krpa render`'s PNG, through the same
+/// `write_file`) go through krpa-mesh's atomic writer (krpa-render re-exports it), whose
+/// temporary files the signal cleanup removes. Retried until the signal lands while a file
+/// is being written (frozen with its temporary present, and its target never appears), at
+/// most 12 times.
+#[test]
+fn sigterm_during_gallery_writes_leaves_no_temporary_file() {
+    let d = dir();
+    let gallery = d.path().join("gallery");
+    std::fs::create_dir_all(&gallery).expect("mkdir");
+    let args = ["gallery", "--out", s(&gallery)];
+    let hit = (0..12).any(|_| {
+        let r = sigterm_at_first_temporary(&args, &gallery);
+        assert!(r.is_some(), "gallery ended before writing any file");
+        r == Some(true)
+    });
+    assert!(hit, "SIGTERM never landed during a write");
+}

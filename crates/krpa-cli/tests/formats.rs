@@ -145,3 +145,75 @@ fn triangulate_fans_and_ears() {
     let fan = krpa_mesh::obj::parse_obj_bytes(&o.stdout, "t").unwrap();
     assert!(folded(&fan));
 }
+
+/// `--precision f32` on `convert` and `triangulate`: an f32 mesh (the car's positions
+/// divided by 3 and rounded to f32, so that their f64 decimals need up to 17 digits) re-reads to the same f32 values bit for bit, in a shorter file than the default
+/// (shortest f64 round trip), which re-reads to the same f64 values; a PLY target says the
+/// flag does not apply to it.
+#[test]
+fn precision_f32_keeps_f32_values_in_fewer_bytes() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut d = read_obj(data_path("osd-shapes/catmark_car.obj")).unwrap();
+    let to_f32 = |x: f64| f64::from((x / 3.0) as f32);
+    for p in &mut d.positions {
+        *p = p.map(to_f32);
+    }
+    let input = dir.path().join("f32.obj");
+    krpa_mesh::obj::write_obj_file(&input, &d).unwrap();
+    let input = input.to_str().unwrap();
+    let bits = |v: &[[f64; 3]]| -> Vec<[u32; 3]> {
+        v.iter().map(|p| p.map(|x| (x as f32).to_bits())).collect()
+    };
+    for command in ["convert", "triangulate"] {
+        let long = dir.path().join(format!("{command}-shortest.obj"));
+        let short = dir.path().join(format!("{command}-f32.obj"));
+        let o = krpa(&[command, input, long.to_str().unwrap()], None);
+        assert_eq!(code(&o), 0, "{}", String::from_utf8_lossy(&o.stderr));
+        let o = krpa(
+            &[
+                command,
+                "--precision",
+                "f32",
+                input,
+                short.to_str().unwrap(),
+            ],
+            None,
+        );
+        assert_eq!(code(&o), 0, "{}", String::from_utf8_lossy(&o.stderr));
+        assert!(
+            o.stderr.is_empty(),
+            "{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let a = read_obj(&long).unwrap();
+        let b = read_obj(&short).unwrap();
+        // The default is bit-exact in f64.
+        assert_eq!(a.positions, d.positions, "{command}");
+        // f32 precision gives back the same f32 values, and they are not all exact in f64
+        // (the file holds 9 or fewer digits, not the f64 expansion of the f32).
+        assert_eq!(bits(&b.positions), bits(&d.positions), "{command}");
+        assert_ne!(b.positions, d.positions, "{command}");
+        assert_eq!(b.face_vertices, a.face_vertices, "{command}");
+        let (la, lb) = (
+            std::fs::metadata(&long).unwrap().len(),
+            std::fs::metadata(&short).unwrap().len(),
+        );
+        // Faces are the same bytes; positions take about half (0.83 of the whole for the
+        // triangulated car, whose faces are more of the file).
+        assert!(lb * 10 < la * 9, "{command}: f32 {lb} bytes, shortest {la}");
+    }
+    let ply = dir.path().join("f32.ply");
+    let o = krpa(
+        &[
+            "convert",
+            "--precision",
+            "f32",
+            input,
+            ply.to_str().unwrap(),
+        ],
+        None,
+    );
+    assert_eq!(code(&o), 0, "{}", String::from_utf8_lossy(&o.stderr));
+    let note = String::from_utf8_lossy(&o.stderr);
+    assert!(note.contains("--precision applies to OBJ"), "{note}");
+}

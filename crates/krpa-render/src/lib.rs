@@ -13,7 +13,9 @@
 //!   faces, wireframe, crease edges highlighted, control-net overlays.
 //! * [`Camera`]: orthographic and perspective cameras, fitted to a bounding box from a
 //!   [`View`] direction.
-//! * [`write_atomically`]: every file goes through a temporary file and a rename.
+//! * [`write_atomically`]: krpa-mesh's atomic writer, re-exported: every file goes through
+//!   a temporary sibling and a rename, and the temporary file is registered for the signal
+//!   cleanup ([`krpa_mesh::remove_temporary_files`]) that the `krpa` command installs.
 //!
 //! The same input gives the same bytes: numbers in SVG are printed with fixed precision
 //! and the rasteriser has no randomness or threads.
@@ -33,7 +35,6 @@
 mod camera;
 mod color;
 mod error;
-mod io;
 pub mod mesh;
 pub mod raster;
 pub mod svg;
@@ -41,7 +42,7 @@ pub mod svg;
 pub use camera::{Camera, Projection, View};
 pub use color::Rgb;
 pub use error::RenderError;
-pub use io::write_atomically;
+pub use krpa_mesh::write_atomically;
 pub use raster::{
     Image, Lines, MAX_SAMPLES, MAX_SIDE, Points, RenderOptions, Scene, Shading, Surface,
     check_image_size, render,
