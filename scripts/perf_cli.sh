@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# Whole-program baseline of issue 16: `krpa subdivide` (Catmull-Clark, level 4, to OBJ)
+# against the C++ peer `osd_subdivide` (OpenSubdiv Far + a plain %.17g OBJ writer), on
+# ArmorGuy, T-Rex and Car, interleaved, RUNS runs each, under /usr/bin/time -v.
+# Prints a Markdown table (median of the runs; every run on stderr) for docs/performance.md.
+#
+#   scripts/perf_cli.sh            # build (release), 3 runs each
+#   RUNS=5 LEVEL=3 scripts/perf_cli.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+RUNS=${RUNS:-3}
+LEVEL=${LEVEL:-4}
+MESHES=${MESHES:-"ArmorGuy T-Rex Car"}
+TMP=${TMPDIR:-/tmp}/krpa-perf-cli.$$
+mkdir -p "$TMP"
+trap 'rm -rf "$TMP"' EXIT
+
+cargo build --release -q -p krpa-cli -p ffi-ref --bins
+KRPA=target/release/krpa
+OSD=target/release/osd_subdivide
+
+# one RUN: prints "wall_s user_s rss_mib out_bytes write_s" (write_s: the write phase of
+# krpa's --stats (on stderr); 0 for the peer, which does not time it apart)
+measure() {
+    local out=$1; shift
+    rm -f "$out"
+    /usr/bin/time -v -o "$TMP/time" "$@" >"$TMP/stdout" 2>"$TMP/err" || {
+        cat "$TMP/err" >&2; exit 1; }
+    local ws
+    ws=$(cat "$TMP/stdout" "$TMP/err" | grep -o '"write":[0-9]*' | cut -d: -f2 || true)
+    awk -v bytes="$(stat -c %s "$out")" -v ws="${ws:-0}" '
+        /Elapsed \(wall clock\)/ { n = split($NF, t, ":"); w = 0;
+                                   for (i = 1; i <= n; i++) w = w * 60 + t[i] }
+        /User time/              { u = $NF }
+        /Maximum resident set/   { r = $NF / 1024 }
+        END { printf "%.2f %.2f %.0f %d %.3f\n", w, u, r, bytes, ws / 1e9 }' "$TMP/time"
+}
+
+median() { sort -n | awk '{ a[NR] = $1 } END { print a[int((NR + 1) / 2)] }'; }
+
+echo "nproc $(nproc); load average before: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+printf '| mesh | program | wall s | user s | peak RSS MiB | output MB | size / wall MB/s | write phase s | write MB/s |\n'
+printf '|---|---|---:|---:|---:|---:|---:|---:|---:|\n'
+for m in $MESHES; do
+    in=tests/data/meshes/$m.obj
+    : >"$TMP/krpa"; : >"$TMP/osd"
+    for _ in $(seq "$RUNS"); do
+        r=$(measure "$TMP/a.obj" "$KRPA" subdivide --stats --scheme catmull-clark --levels "$LEVEL" "$in" -o "$TMP/a.obj")
+        echo "$m krpa $r" >&2; echo "$r" >>"$TMP/krpa"
+        r=$(measure "$TMP/b.obj" "$OSD" "$in" "$LEVEL" "$TMP/b.obj")
+        echo "$m osd $r" >&2; echo "$r" >>"$TMP/osd"
+    done
+    for p in krpa osd; do
+        w=$(cut -d' ' -f1 "$TMP/$p" | median)
+        u=$(cut -d' ' -f2 "$TMP/$p" | median)
+        r=$(cut -d' ' -f3 "$TMP/$p" | median)
+        b=$(cut -d' ' -f4 "$TMP/$p" | median)
+        x=$(cut -d' ' -f5 "$TMP/$p" | median)
+        name=$([ "$p" = krpa ] && echo "krpa subdivide" || echo "osd_subdivide (C++)")
+        awk -v m="$m" -v n="$name" -v w="$w" -v u="$u" -v r="$r" -v b="$b" -v x="$x" 'BEGIN {
+            ws = (x > 0 ? sprintf("%.2f", x) : "n/a"); wr = (x > 0 ? sprintf("%.0f", b / 1e6 / x) : "n/a")
+            printf "| %s L'"$LEVEL"' | %s | %.2f | %.2f | %.0f | %.1f | %.0f | %s | %s |\n",
+                   m, n, w, u, r, b / 1e6, (w > 0 ? b / 1e6 / w : 0), ws, wr }'
+    done
+done
+echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
