@@ -406,7 +406,11 @@ fn sigterm_at_first_temporary(args: &[&str], out_dir: &Path) -> Option<bool> {
                 });
         }
     }
-    let target = target?;
+    let Some(target) = target else {
+        let _ = child.kill();
+        let _ = child.wait();
+        return None;
+    };
     let signal = |name: &str| {
         let ok = Command::new("kill")
             .arg(format!("-{name}"))
