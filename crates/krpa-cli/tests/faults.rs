@@ -379,8 +379,9 @@ fn info_of_a_bowtie_vertex_with_40k_fans() {
 /// Runs `krpa ARGS` writing into `out_dir`, sends SIGTERM as soon as one of its temporary
 /// files (`.NAME.PID.tmp`) appears there, and checks that the process ends by the signal and
 /// leaves no temporary file. Returns whether the signal came while that file was being
-/// written (its target never appeared), so the caller can retry until the write itself was
-/// interrupted; `None` when the command finished before any temporary file was seen.
+/// written (the process frozen by SIGSTOP with the temporary file present; the writer may
+/// still finish its rename before the handler runs), so the caller can retry until it did;
+/// `None` when the command finished before any temporary file was seen.
 fn sigterm_at_first_temporary(args: &[&str], out_dir: &Path) -> Option<bool> {
     let mut child = krpa()
         .args(args)
@@ -435,14 +436,13 @@ fn sigterm_at_first_temporary(args: &[&str], out_dir: &Path) -> Option<bool> {
         return Some(false);
     }
     assert!(left.is_empty(), "{args:?}: SIGTERM left {left:?}");
-    Some(in_flight && !out_dir.join(target).exists())
+    Some(in_flight)
 }
 
 /// SIGTERM during `krpa gallery`: its files (like `krpa render`'s PNG, through the same
 /// `write_file`) go through krpa-mesh's atomic writer (krpa-render re-exports it), whose
 /// temporary files the signal cleanup removes. Retried until the signal lands while a file
-/// is being written (frozen with its temporary present, and its target never appears), at
-/// most 12 times.
+/// is being written (frozen with its temporary present), at most 12 times.
 #[test]
 fn sigterm_during_gallery_writes_leaves_no_temporary_file() {
     let d = dir();
