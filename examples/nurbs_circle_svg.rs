@@ -10,7 +10,6 @@
 use krpa::curve::{ParametricCurve, nurbs_circle};
 use krpa::render::svg::{Style, Svg};
 use krpa::render::{Rgb, write_atomically};
-use std::io::Write;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let out = std::env::args()
