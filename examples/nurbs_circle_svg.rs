@@ -41,7 +41,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let curve: Vec<[f64; 2]> = samples.into_iter().map(to_svg).collect();
     svg.polyline(&curve, &Style::stroke(Rgb::BLUE, 2.0));
     let path = out.join("nurbs_circle.svg");
-    write_atomically(&path, svg.finish().as_bytes())?;
+    let text = svg.finish();
+    write_atomically(&path, |w| w.write_all(text.as_bytes()))?;
     println!(
         "{}: 9 control points, largest radial error {worst:e}",
         path.display()
