@@ -4,7 +4,8 @@
 //! test data) and fails on any code line holding a literal weight of the built schemes.
 //! Parameter-domain arithmetic that happens to use such a number (the halving of a unit
 //! square into quadrants, dyadic rescaling of (u, v)) is exempt only where its line says so
-//! in a trailing `// not a weight: REASON` comment.
+//! in a `// not a weight: REASON` comment at its end or on the line before it (rustfmt
+//! moves long trailing comments there).
 
 use std::path::Path;
 
@@ -36,9 +37,13 @@ fn code_lines(path: &Path, out: &mut Vec<(String, usize, String)>) {
             code_lines(&p, out);
         } else if p.extension().is_some_and(|e| e == "rs") {
             let text = std::fs::read_to_string(&p).expect("source");
+            let mut exempt_next = false;
             for (i, line) in text.lines().enumerate() {
                 let code = line.split("//").next().unwrap_or("");
-                if line.contains("// not a weight: ") {
+                let marked = line.contains("// not a weight: ");
+                let exempt = marked || exempt_next;
+                exempt_next = marked && code.trim().is_empty();
+                if exempt {
                     continue;
                 }
                 out.push((p.display().to_string(), i + 1, code.to_string()));

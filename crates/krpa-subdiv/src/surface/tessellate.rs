@@ -76,8 +76,8 @@ impl LimitSurface {
             for j in 0..rate {
                 for i in 0..rate {
                     let (a, b, c, d) = (at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+                    // not a weight: sample points of the unit square
                     for (x, y) in [(0.5, 0.5), (0.5, 0.0), (0.0, 0.5), (1.0, 0.5), (0.5, 1.0)] {
-                        // not a weight: sample points of the unit square
                         let bil: P3 = core::array::from_fn(|k| {
                             (1.0 - x) * (1.0 - y) * a[k]
                                 + x * (1.0 - y) * b[k]
