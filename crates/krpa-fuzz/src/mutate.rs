@@ -89,7 +89,7 @@ pub enum Mutation {
         /// Destination position.
         to: usize,
     },
-    /// Replace the run of number characters at or after `pos` with a token of [`TOKENS`].
+    /// Replace the run of number characters at or after `pos` with a token of `TOKENS`.
     Token {
         /// Position.
         pos: usize,
