@@ -12,10 +12,11 @@ use krpa_mesh::tags::{
     CreaseMethod, EdgeCrease, InterpolateBoundary, SubdivTags, TriangleSubdivision as TagTriangles,
 };
 use krpa_scheme::{
-    BoundaryInterpolation, CreasingMethod, Options, SchemeKind, Split, TriangleSubdivision,
+    BoundaryInterpolation, CreasingMethod, Options, SchemeKind, TriangleSubdivision,
 };
 use krpa_subdiv::{
-    DEFAULT_MEMORY_BUDGET, Level, PrimvarRefiner, Refiner, SubdivError, TopologyDescriptor,
+    DEFAULT_MEMORY_BUDGET, Level, LevelEstimate, PrimvarRefiner, Refiner, SubdivError,
+    TopologyDescriptor,
 };
 
 use crate::{Boundary, CliError, Creasing, Scheme};
@@ -171,34 +172,25 @@ pub fn human_bytes(bytes: u128) -> String {
     }
 }
 
-/// The estimated peak memory of refining `base` to `levels` with `split`: the topology of
-/// every level (with krpa-subdiv's own estimate per level: 24 bytes a corner, 25 an edge,
-/// 15 a vertex, 5 a face), two position buffers of the last levels, a limit buffer and
-/// the output text (about 64 bytes a vertex and 8 a corner). Counts are exact (the same
-/// index arithmetic as the refiner's); returns the first level whose running total passes
-/// `budget`, with that total.
-fn over_budget(
-    base: Counts,
-    corners: usize,
-    split: Split,
-    levels: u32,
-    budget: usize,
-) -> Option<(u32, u128)> {
-    let (mut v, mut e, mut f, mut c) = (
-        base.vertices as u128,
-        base.edges as u128,
-        base.faces as u128,
-        corners as u128,
-    );
-    let mut total: u128 = 24 * c + 25 * e + 15 * v + 5 * f + 24 * v;
+/// The estimated peak memory of refining to `levels`, from the refiner's own prediction of
+/// every level (`est`, [`Refiner::estimate`]: exact counts and its topology bytes per
+/// level): the topology of every level, two position buffers of the last levels, a limit
+/// buffer and the output text (about 64 bytes a vertex and 8 a corner). Returns the first
+/// level whose running total passes `budget`, with that total.
+fn over_budget(est: &[LevelEstimate], levels: u32, budget: usize) -> Option<(u32, u128)> {
+    // `est` stops early when the levels stop growing: later levels are its last one.
+    let at = |l: usize| est.get(l).or(est.last()).copied().unwrap_or_default();
+    let base = at(0);
+    let mut total = base.bytes as u128 + 24 * base.vertices as u128;
     for l in 1..=levels {
-        let prev_v = v;
-        (v, e, f, c) = match split {
-            Split::ToQuads => (v + f + e, 2 * e + c, c, 4 * c),
-            Split::ToTriangles => (v + e, 2 * e + 3 * f, 4 * f, 12 * f),
-        };
-        total += 24 * c + 25 * e + 15 * v + 5 * f;
-        let peak = total + 24 * (v + prev_v) + 24 * v + 64 * v + 8 * c;
+        let (p, c) = (at(l as usize - 1), at(l as usize));
+        if l as usize >= est.len() && c.bytes == 0 {
+            // Nothing left to grow or to hold.
+            break;
+        }
+        let (v, pv, nc) = (c.vertices as u128, p.vertices as u128, c.corners as u128);
+        total += c.bytes as u128;
+        let peak = total + 24 * (v + pv) + 24 * v + 64 * v + 8 * nc;
         if peak > budget as u128 {
             return Some((l, peak));
         }
@@ -275,13 +267,9 @@ pub fn subdivide(
         eprintln!("krpa: warning: {name}: {w}");
     }
     let base = Counts::of(r.level(0));
-    if let Some((level, bytes)) = over_budget(
-        base,
-        data.face_vertices.len(),
-        job.scheme.split(),
-        job.levels,
-        job.budget,
-    ) {
+    if let Some((level, bytes)) =
+        over_budget(&r.estimate(job.levels as usize), job.levels, job.budget)
+    {
         return Err(CliError::BadInput(format!(
             "{name}: refining to level {level} needs about {} of memory, over the budget of {}",
             human_bytes(bytes),
@@ -400,13 +388,13 @@ mod tests {
     #[test]
     fn budget_projection_counts_like_the_refiner() {
         // A cube refined 10 times by Catmull-Clark: 6 * 4^10 faces.
-        let base = Counts {
-            vertices: 8,
-            edges: 12,
-            faces: 6,
-        };
-        assert_eq!(over_budget(base, 24, Split::ToQuads, 10, usize::MAX), None);
-        let (level, bytes) = over_budget(base, 24, Split::ToQuads, 10, 1 << 20).unwrap();
+        let cube = crate::gallery::cube_for_tests();
+        let d = TopologyDescriptor::new(8, &cube.face_sizes, &cube.face_vertices);
+        let r = Refiner::new(SchemeKind::CatmullClark, Options::default(), &d).unwrap();
+        let est = r.estimate(10);
+        assert_eq!(est[10].faces, 6 << 20);
+        assert_eq!(over_budget(&est, 10, usize::MAX), None);
+        let (level, bytes) = over_budget(&est, 10, 1 << 20).unwrap();
         assert!((4..=6).contains(&level), "{level}");
         assert!(bytes > 1 << 20);
         assert_eq!(human_bytes(512), "512 bytes");

@@ -77,7 +77,9 @@ pub use level::Level;
 pub use mesh::{MeshConversionError, MeshTopology};
 pub use polymesh::{PolyMesh, SchemeError};
 pub use primvar::{Primvar, PrimvarRefiner};
-pub use refine::{DEFAULT_MEMORY_BUDGET, Faces, Refinement, Refiner, VertexOrder, refine};
+pub use refine::{
+    DEFAULT_MEMORY_BUDGET, Faces, LevelEstimate, Refinement, Refiner, VertexOrder, refine,
+};
 pub use sqrt3::{sqrt3, sqrt3_limit};
 pub use stencil::StencilTable;
 pub use warning::TopologyWarning;

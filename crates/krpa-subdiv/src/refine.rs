@@ -173,6 +173,84 @@ impl Refinement {
     }
 }
 
+/// The counts of one level and the estimated bytes of its topology, as
+/// [`Refiner::estimate`] predicts them (with the arithmetic [`Refiner::refine_uniform`]
+/// uses, so that the prediction is exact for the counts and is the budget's own estimate
+/// for the bytes). Counts saturate at `usize::MAX`.
+///
+/// ```
+/// use krpa_scheme::Split;
+/// use krpa_subdiv::LevelEstimate;
+/// // A quad: 4 vertices, 4 edges, 1 face, 4 corners; one Catmull-Clark step makes 9, 12, 4, 16.
+/// let c = LevelEstimate::of(4, 4, 1, 4).child(Split::ToQuads);
+/// assert_eq!((c.vertices, c.edges, c.faces, c.corners), (9, 12, 4, 16));
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct LevelEstimate {
+    /// Vertices.
+    pub vertices: usize,
+    /// Edges.
+    pub edges: usize,
+    /// Faces (holes included).
+    pub faces: usize,
+    /// Face corners (face-vertex indices).
+    pub corners: usize,
+    /// Estimated heap bytes of the level's topology (what the memory budget compares).
+    pub bytes: usize,
+}
+
+impl LevelEstimate {
+    /// A level of these counts, with its estimated bytes: 24 a corner, 25 an edge, 15 a
+    /// vertex and 5 a face (the CSR relations, sharpness, tags and rules).
+    ///
+    /// ```
+    /// assert_eq!(krpa_subdiv::LevelEstimate::of(1, 0, 0, 0).bytes, 15);
+    /// ```
+    pub fn of(vertices: usize, edges: usize, faces: usize, corners: usize) -> Self {
+        let bytes = 24usize
+            .saturating_mul(corners)
+            .saturating_add(25usize.saturating_mul(edges))
+            .saturating_add(15usize.saturating_mul(vertices))
+            .saturating_add(5usize.saturating_mul(faces));
+        LevelEstimate {
+            vertices,
+            edges,
+            faces,
+            corners,
+            bytes,
+        }
+    }
+
+    /// The level one uniform step of `split` makes from this one: the quad split gives a
+    /// vertex per vertex, face and edge, two edges per edge and one per corner, a quad per
+    /// corner; the triangle split a vertex per vertex and edge, two edges per edge and
+    /// three per face, four triangles per triangle.
+    ///
+    /// ```
+    /// use krpa_scheme::Split;
+    /// let t = krpa_subdiv::LevelEstimate::of(3, 3, 1, 3).child(Split::ToTriangles);
+    /// assert_eq!((t.vertices, t.edges, t.faces, t.corners), (6, 9, 4, 12));
+    /// ```
+    pub fn child(&self, split: Split) -> Self {
+        let (v, e, f, c) = (self.vertices, self.edges, self.faces, self.corners);
+        let two_e = e.saturating_mul(2);
+        match split {
+            Split::ToQuads => Self::of(
+                v.saturating_add(f).saturating_add(e),
+                two_e.saturating_add(c),
+                c,
+                c.saturating_mul(4),
+            ),
+            Split::ToTriangles => Self::of(
+                v.saturating_add(e),
+                two_e.saturating_add(f.saturating_mul(3)),
+                f.saturating_mul(4),
+                f.saturating_mul(12),
+            ),
+        }
+    }
+}
+
 /// The default memory budget of a refinement: 4 GiB of topology per level.
 pub const DEFAULT_MEMORY_BUDGET: usize = 4 << 30;
 
@@ -531,6 +609,53 @@ impl Refiner {
         &self.refinements[i]
     }
 
+    /// The counts and topology bytes of levels `0..=levels` (a prediction for levels not
+    /// refined yet, by the arithmetic of [`refine_uniform`](Self::refine_uniform)): what a
+    /// caller needs to check a run against its own memory budget before refining. The
+    /// list stops early at a level equal to the one before it (nothing grows any more, as
+    /// in a mesh without faces or with counts saturated at `usize::MAX`): every later
+    /// level is that one.
+    ///
+    /// ```
+    /// # use krpa_subdiv::*; use krpa_scheme::*;
+    /// let d = TopologyDescriptor::new(4, &[4], &[0, 1, 2, 3]);
+    /// let mut r = Refiner::new(SchemeKind::CatmullClark, Options::default(), &d).unwrap();
+    /// let e = r.estimate(3);
+    /// assert_eq!(e.len(), 4);
+    /// assert_eq!(e[3].faces, 64);
+    /// r.refine_uniform(3).unwrap();
+    /// assert_eq!(r.level(3).num_edges(), e[3].edges);
+    /// assert_eq!(r.level(3).num_vertices(), e[3].vertices);
+    /// ```
+    pub fn estimate(&self, levels: usize) -> Vec<LevelEstimate> {
+        let split = self.scheme.split();
+        let mut out: Vec<LevelEstimate> = Vec::new();
+        for i in 0..=levels {
+            let e = if i < self.levels.len() {
+                let l = &self.levels[i];
+                LevelEstimate::of(
+                    l.num_vertices(),
+                    l.num_edges(),
+                    l.num_faces(),
+                    l.num_face_vertices(),
+                )
+            } else {
+                match out.last() {
+                    Some(p) => p.child(split),
+                    None => LevelEstimate::default(),
+                }
+            };
+            // A level equal to its parent (an empty mesh, or counts saturated at
+            // usize::MAX): every later one is the same.
+            let repeated = out.last() == Some(&e);
+            out.push(e);
+            if repeated {
+                break;
+            }
+        }
+        out
+    }
+
     /// Refines uniformly until there are `levels + 1` levels, keeping any already made.
     ///
     /// # Errors
@@ -610,11 +735,13 @@ impl Refiner {
             p.num_faces(),
             p.num_face_vertices(),
         );
-        let (cv, ce, cf, cc) = match split {
-            Split::ToQuads => (nv + nf + ne, 2 * ne + nc, nc, 4 * nc),
-            Split::ToTriangles => (nv + ne, 2 * ne + 3 * nf, 4 * nf, 12 * nf),
-        };
-        let est = Level::estimate_bytes(cv, ce, cf, cc);
+        let LevelEstimate {
+            vertices: cv,
+            edges: ce,
+            faces: cf,
+            corners: cc,
+            bytes: est,
+        } = LevelEstimate::of(nv, ne, nf, nc).child(split);
         if est > self.budget {
             return Err(SubdivError::MemoryBudget {
                 level: li,
