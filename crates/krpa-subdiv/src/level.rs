@@ -782,7 +782,7 @@ impl Level {
 /// Rejects a NaN or negative sharpness (tag `index` of kind `what`); `+inf` and every value
 /// from [`SHARPNESS_INFINITE`] up are infinitely sharp, as in OpenSubdiv
 /// (`Sdc::Crease::IsInfinite`: `s >= 10`).
-fn check_sharpness(what: &'static str, index: usize, s: f32) -> Result<(), SubdivError> {
+pub(crate) fn check_sharpness(what: &'static str, index: usize, s: f32) -> Result<(), SubdivError> {
     if s.is_nan() {
         return Err(SubdivError::NanSharpness { what, index });
     }

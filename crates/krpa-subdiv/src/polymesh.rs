@@ -84,7 +84,9 @@ impl<P> PolyMesh<P> {
 pub enum SchemeError {
     /// The faces themselves are wrong (sizes that do not add up, a face of fewer than 3
     /// or more than [`MAX_FACE_SIZE`](crate::MAX_FACE_SIZE) vertices, an index out of
-    /// range): [`TopologyDescriptor::check_faces`]'s error.
+    /// range): [`TopologyDescriptor::check_faces`]'s error; or a tag is (NaN or negative
+    /// sharpness, tag slices of different lengths): the error [`Refiner`](crate::Refiner)
+    /// gives.
     #[error(transparent)]
     Faces(#[from] SubdivError),
     /// The points do not match the vertex count.
@@ -175,7 +177,8 @@ pub enum SchemeError {
         /// The boundary vertex.
         vertex: u32,
     },
-    /// The descriptor carries creases, corners or holes, which these schemes do not have.
+    /// The descriptor carries holes or creases or corners of positive sharpness, which
+    /// these schemes do not have yet (sharpness 0 is accepted: it is no crease).
     #[error("the {scheme} scheme has no creases, corners or holes, but the mesh is tagged")]
     TagsNotSupported {
         /// The scheme.
@@ -251,9 +254,7 @@ impl Adjacency {
         face_size: Option<usize>,
         pinched: bool,
     ) -> Result<Self, SchemeError> {
-        if !d.creases.is_empty() || !d.corners.is_empty() || !d.holes.is_empty() {
-            return Err(SchemeError::TagsNotSupported { scheme });
-        }
+        check_tags(scheme, d)?;
         let nv = d.num_vertices;
         if num_points != nv {
             return Err(SchemeError::PointCount {
@@ -543,6 +544,43 @@ impl Adjacency {
         }
         Ok(sum)
     }
+}
+
+/// The tags these schemes take: none, or creases and corners of sharpness 0 (smooth: the
+/// same surface as no tag). NaN and negative sharpness and mismatched tag slices are the
+/// errors [`Refiner`](crate::Refiner) gives them; positive sharpness and holes are
+/// [`SchemeError::TagsNotSupported`].
+fn check_tags(scheme: &'static str, d: &TopologyDescriptor<'_>) -> Result<(), SchemeError> {
+    for (what, indices, values) in [
+        ("creases", d.creases.len(), d.crease_sharpness),
+        ("corners", d.corners.len(), d.corner_sharpness),
+    ] {
+        if indices != values.len() {
+            return Err(SubdivError::TagLengthMismatch {
+                what,
+                indices,
+                values: values.len(),
+            }
+            .into());
+        }
+        let tag = if what == "creases" {
+            "crease"
+        } else {
+            "corner"
+        };
+        for (i, &s) in values.iter().enumerate() {
+            crate::level::check_sharpness(tag, i, s)?;
+        }
+    }
+    let sharp = d
+        .crease_sharpness
+        .iter()
+        .chain(d.corner_sharpness)
+        .any(|&s| s > 0.0);
+    if sharp || !d.holes.is_empty() {
+        return Err(SchemeError::TagsNotSupported { scheme });
+    }
+    Ok(())
 }
 
 /// The base level as a [`PolyMesh`].
