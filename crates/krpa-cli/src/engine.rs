@@ -202,7 +202,7 @@ fn over_budget(est: &[LevelEstimate], levels: u32, budget: usize) -> Option<(u32
 /// guard) are bad input, buffer and level errors are bugs.
 pub fn subdiv_error(name: &str, e: SubdivError) -> CliError {
     match e {
-        SubdivError::NotTriangle { face, size } => CliError::BadInput(format!(
+        SubdivError::NotTriangle { face, size, .. } => CliError::BadInput(format!(
             "{name}: face {face} has {size} vertices but the Loop scheme needs triangles (triangulate the mesh first, or use catmull-clark)"
         )),
         SubdivError::MemoryBudget {

@@ -26,9 +26,9 @@ use crate::{Primvar, TopologyDescriptor};
 /// three vertices or repeating a vertex, interior vertices of valence 2 (which would give a
 /// face of two vertices; CGAL makes that 2-gon), tags, or a point count that is not the
 /// vertex count;
-/// [`SchemeError::MemoryBudget`] when a level would need more than
+/// [`SubdivError::MemoryBudget`] when a level would need more than
 /// [`DEFAULT_MEMORY_BUDGET`](crate::DEFAULT_MEMORY_BUDGET) bytes of topology (or `levels`
-/// is so large that the levels' bookkeeping alone would), [`SchemeError::NonFinite`] for a
+/// is so large that the levels' bookkeeping alone would), [`SubdivError::NonFinite`] for a
 /// NaN or infinite point.
 ///
 /// ```
@@ -100,7 +100,7 @@ pub fn mid_edge<P: Primvar>(
     )
 }
 
-fn doo_sabin_step<P: Primvar>(
+pub(crate) fn doo_sabin_step<P: Primvar>(
     scheme: &'static str,
     adj: &Adjacency,
     points: &[P],
@@ -187,7 +187,7 @@ fn harmonic_corners<P: Primvar>(fv: &[u32], points: &[P], out: &mut Vec<P>) {
     }
 }
 
-fn mid_edge_step<P: Primvar>(
+pub(crate) fn mid_edge_step<P: Primvar>(
     scheme: &'static str,
     adj: &Adjacency,
     points: &[P],

@@ -51,9 +51,11 @@ pub enum SubdivError {
         /// The limit, [`MAX_FACE_SIZE`](crate::MAX_FACE_SIZE).
         max: usize,
     },
-    /// Loop subdivision needs triangles.
-    #[error("face {face} has {size} vertices but the Loop scheme needs triangles")]
+    /// A triangle-only scheme (Loop, sqrt(3), butterfly) was given another polygon.
+    #[error("face {face} has {size} vertices but the {scheme} scheme needs triangles")]
     NotTriangle {
+        /// The scheme ("Loop", "sqrt3", "butterfly").
+        scheme: &'static str,
         /// The face.
         face: usize,
         /// Its size.
@@ -143,5 +145,91 @@ pub enum SubdivError {
         level: usize,
         /// Number of levels.
         levels: usize,
+    },
+
+    /// The points do not match the vertex count.
+    #[error("{num_vertices} vertices but {points} points were given")]
+    PointCount {
+        /// The descriptor's vertex count.
+        num_vertices: usize,
+        /// The number of points.
+        points: usize,
+    },
+    /// A quad-only scheme was given another polygon.
+    #[error("face {face} has {size} vertices but the {scheme} scheme needs quads")]
+    NotQuad {
+        /// The scheme.
+        scheme: &'static str,
+        /// The face.
+        face: usize,
+        /// Its size.
+        size: usize,
+    },
+    /// A vertex whose valence the scheme has no rule for (Kobbelt's scheme is built for
+    /// regular nets only: valence 4 inside, 3 on the boundary, 2 at corners).
+    #[error(
+        "vertex {vertex} has valence {valence} ({where_}); the {scheme} scheme is built for regular nets only"
+    )]
+    Extraordinary {
+        /// The scheme.
+        scheme: &'static str,
+        /// The vertex.
+        vertex: u32,
+        /// Its valence.
+        valence: usize,
+        /// "interior" or "boundary".
+        where_: &'static str,
+    },
+    /// A face uses a vertex twice.
+    #[error("face {face} uses vertex {vertex} twice")]
+    RepeatedVertex {
+        /// The face.
+        face: usize,
+        /// The vertex.
+        vertex: u32,
+    },
+    /// An edge traversed twice in the same direction: it has more than two faces, or its
+    /// two faces are oriented inconsistently.
+    #[error(
+        "edge {from}->{to} is used twice in that direction (face {face}): non-manifold or inconsistently oriented"
+    )]
+    NonManifoldEdge {
+        /// Start of the directed edge.
+        from: u32,
+        /// End of the directed edge.
+        to: u32,
+        /// The second face using it.
+        face: usize,
+    },
+    /// A vertex whose faces form more than one fan.
+    #[error("vertex {vertex} is non-manifold (its faces form more than one fan)")]
+    NonManifoldVertex {
+        /// The vertex.
+        vertex: u32,
+    },
+    /// An interior vertex of too low a valence for the scheme's rule.
+    #[error("vertex {vertex} has valence {valence}; the {scheme} scheme needs at least 3")]
+    LowValence {
+        /// The scheme.
+        scheme: &'static str,
+        /// The vertex.
+        vertex: u32,
+        /// Its valence.
+        valence: usize,
+    },
+    /// An operation defined for closed meshes only met a boundary vertex.
+    #[error("{what} need a closed mesh, but vertex {vertex} is on the boundary")]
+    Boundary {
+        /// The operation.
+        what: &'static str,
+        /// The boundary vertex.
+        vertex: u32,
+    },
+    /// The descriptor carries holes or creases or corners of positive sharpness, which
+    /// these schemes do not have yet (sharpness 0 is accepted: it is no crease).
+    #[error("the {scheme} scheme has no creases, corners or holes, but the mesh is tagged")]
+    TagsNotSupported {
+        /// The scheme.
+        scheme: &'static str,
     },
 }

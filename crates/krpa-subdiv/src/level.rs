@@ -358,7 +358,11 @@ impl Level {
         for (f, &size) in d.face_sizes.iter().enumerate() {
             let n = size as usize;
             if scheme == SchemeKind::Loop && n != 3 {
-                return Err(SubdivError::NotTriangle { face: f, size: n });
+                return Err(SubdivError::NotTriangle {
+                    scheme: "Loop",
+                    face: f,
+                    size: n,
+                });
             }
             at += n;
             face_offsets.push(at as u32);

@@ -71,149 +71,17 @@ impl<P> PolyMesh<P> {
     }
 }
 
-/// Why a mesh cannot be refined by one of the schemes with their own splits (sqrt(3),
-/// Doo-Sabin, butterfly, mid-edge); each variant names the offending element.
+/// The errors of the schemes with their own splits (sqrt(3), Doo-Sabin, butterfly,
+/// mid-edge, Kobbelt), folded into [`SubdivError`]: one error type for every scheme. The
+/// name stays for existing code.
 ///
 /// ```
-/// use krpa_subdiv::{SchemeError, TopologyDescriptor, sqrt3};
+/// use krpa_subdiv::{SchemeError, SubdivError, TopologyDescriptor, sqrt3};
 /// let d = TopologyDescriptor::new(4, &[4], &[0, 1, 2, 3]);
-/// let e = sqrt3(&d, &[0.0; 4], 1).unwrap_err();
+/// let e: SubdivError = sqrt3(&d, &[0.0; 4], 1).unwrap_err();
 /// assert_eq!(e, SchemeError::NotTriangle { scheme: "sqrt3", face: 0, size: 4 });
 /// ```
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
-pub enum SchemeError {
-    /// The faces themselves are wrong (sizes that do not add up, a face of fewer than 3
-    /// or more than [`MAX_FACE_SIZE`](crate::MAX_FACE_SIZE) vertices, an index out of
-    /// range): [`TopologyDescriptor::check_faces`]'s error; or a tag is (NaN or negative
-    /// sharpness, tag slices of different lengths): the error [`Refiner`](crate::Refiner)
-    /// gives.
-    #[error(transparent)]
-    Faces(#[from] SubdivError),
-    /// The points do not match the vertex count.
-    #[error("{num_vertices} vertices but {points} points were given")]
-    PointCount {
-        /// The descriptor's vertex count.
-        num_vertices: usize,
-        /// The number of points.
-        points: usize,
-    },
-    /// A triangle-only scheme was given another polygon.
-    #[error("face {face} has {size} vertices but the {scheme} scheme needs triangles")]
-    NotTriangle {
-        /// The scheme.
-        scheme: &'static str,
-        /// The face.
-        face: usize,
-        /// Its size.
-        size: usize,
-    },
-    /// A quad-only scheme was given another polygon.
-    #[error("face {face} has {size} vertices but the {scheme} scheme needs quads")]
-    NotQuad {
-        /// The scheme.
-        scheme: &'static str,
-        /// The face.
-        face: usize,
-        /// Its size.
-        size: usize,
-    },
-    /// A vertex whose valence the scheme has no rule for (Kobbelt's scheme is built for
-    /// regular nets only: valence 4 inside, 3 on the boundary, 2 at corners).
-    #[error(
-        "vertex {vertex} has valence {valence} ({where_}); the {scheme} scheme is built for regular nets only"
-    )]
-    Extraordinary {
-        /// The scheme.
-        scheme: &'static str,
-        /// The vertex.
-        vertex: u32,
-        /// Its valence.
-        valence: usize,
-        /// "interior" or "boundary".
-        where_: &'static str,
-    },
-    /// A face uses a vertex twice.
-    #[error("face {face} uses vertex {vertex} twice")]
-    RepeatedVertex {
-        /// The face.
-        face: usize,
-        /// The vertex.
-        vertex: u32,
-    },
-    /// An edge traversed twice in the same direction: it has more than two faces, or its
-    /// two faces are oriented inconsistently.
-    #[error(
-        "edge {from}->{to} is used twice in that direction (face {face}): non-manifold or inconsistently oriented"
-    )]
-    NonManifoldEdge {
-        /// Start of the directed edge.
-        from: u32,
-        /// End of the directed edge.
-        to: u32,
-        /// The second face using it.
-        face: usize,
-    },
-    /// A vertex whose faces form more than one fan.
-    #[error("vertex {vertex} is non-manifold (its faces form more than one fan)")]
-    NonManifoldVertex {
-        /// The vertex.
-        vertex: u32,
-    },
-    /// An interior vertex of too low a valence for the scheme's rule.
-    #[error("vertex {vertex} has valence {valence}; the {scheme} scheme needs at least 3")]
-    LowValence {
-        /// The scheme.
-        scheme: &'static str,
-        /// The vertex.
-        vertex: u32,
-        /// Its valence.
-        valence: usize,
-    },
-    /// An operation defined for closed meshes only met a boundary vertex.
-    #[error("{what} need a closed mesh, but vertex {vertex} is on the boundary")]
-    Boundary {
-        /// The operation.
-        what: &'static str,
-        /// The boundary vertex.
-        vertex: u32,
-    },
-    /// The descriptor carries holes or creases or corners of positive sharpness, which
-    /// these schemes do not have yet (sharpness 0 is accepted: it is no crease).
-    #[error("the {scheme} scheme has no creases, corners or holes, but the mesh is tagged")]
-    TagsNotSupported {
-        /// The scheme.
-        scheme: &'static str,
-    },
-    /// More components than 32-bit indices can address.
-    #[error("level {level} would have more than 2^32 - 1 {what}")]
-    TooLarge {
-        /// The level.
-        level: usize,
-        /// "vertices" or "corners".
-        what: &'static str,
-    },
-    /// The refined mesh would exceed the memory budget
-    /// ([`DEFAULT_MEMORY_BUDGET`](crate::DEFAULT_MEMORY_BUDGET) of topology per level, as
-    /// [`Refiner`](crate::Refiner)'s; also when so many levels are asked for that their
-    /// bookkeeping alone exceeds it).
-    #[error("refining to level {level} needs about {estimated} bytes, over the budget of {budget}")]
-    MemoryBudget {
-        /// The level that would be created.
-        level: usize,
-        /// Estimated bytes.
-        estimated: usize,
-        /// The budget.
-        budget: usize,
-    },
-    /// A point (or other primvar value) that is NaN or infinite.
-    #[error("level {level}, vertex {vertex}: the value is NaN or infinite")]
-    NonFinite {
-        /// The level the points belong to (0: the base mesh).
-        level: usize,
-        /// The vertex.
-        vertex: usize,
-    },
-}
+pub type SchemeError = SubdivError;
 
 pub(crate) const NONE: u32 = u32::MAX;
 
@@ -527,7 +395,7 @@ impl Adjacency {
             .filter(|&v| self.first_out[v] != NONE && !self.is_boundary_vertex(v))
     }
 
-    /// The sum of the valences of the interior vertices, or [`SchemeError::LowValence`] for
+    /// The sum of the valences of the interior vertices, or [`SubdivError::LowValence`] for
     /// the first interior vertex of valence below 3 (which `scheme` cannot take).
     pub(crate) fn interior_valence_sum(&self, scheme: &'static str) -> Result<usize, SchemeError> {
         let mut sum = 0;
@@ -549,7 +417,7 @@ impl Adjacency {
 /// The tags these schemes take: none, or creases and corners of sharpness 0 (smooth: the
 /// same surface as no tag). NaN and negative sharpness and mismatched tag slices are the
 /// errors [`Refiner`](crate::Refiner) gives them; positive sharpness and holes are
-/// [`SchemeError::TagsNotSupported`].
+/// [`SubdivError::TagsNotSupported`].
 fn check_tags(scheme: &'static str, d: &TopologyDescriptor<'_>) -> Result<(), SchemeError> {
     for (what, indices, values) in [
         ("creases", d.creases.len(), d.crease_sharpness),
@@ -560,8 +428,7 @@ fn check_tags(scheme: &'static str, d: &TopologyDescriptor<'_>) -> Result<(), Sc
                 what,
                 indices,
                 values: values.len(),
-            }
-            .into());
+            });
         }
         let tag = if what == "creases" {
             "crease"

@@ -27,9 +27,9 @@ use crate::{Primvar, TopologyDescriptor};
 /// # Errors
 /// [`SchemeError`] for faces that are not triangles, non-manifold or inconsistently
 /// oriented meshes, tags, or a point count that is not the vertex count;
-/// [`SchemeError::MemoryBudget`] when a level would need more than
+/// [`SubdivError::MemoryBudget`] when a level would need more than
 /// [`DEFAULT_MEMORY_BUDGET`](crate::DEFAULT_MEMORY_BUDGET) bytes of topology (or `levels`
-/// is so large that the levels' bookkeeping alone would), [`SchemeError::NonFinite`] for a
+/// is so large that the levels' bookkeeping alone would), [`SubdivError::NonFinite`] for a
 /// NaN or infinite point.
 ///
 /// ```
@@ -176,7 +176,7 @@ fn step<P: Primvar>(
 /// returned by [`sqrt3`] (or a base mesh).
 ///
 /// # Errors
-/// [`SchemeError::Boundary`] for a mesh with a boundary (the vertices of boundary faces have
+/// [`SubdivError::Boundary`] for a mesh with a boundary (the vertices of boundary faces have
 /// no such mask), and the validation errors of [`sqrt3`].
 ///
 /// ```
@@ -223,4 +223,46 @@ pub fn sqrt3_limit<P: Primvar>(mesh: &PolyMesh<P>) -> Result<Vec<P>, SchemeError
         out.push(combine(&mesh.points, &terms));
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The budget every step checks before it allocates the next level (the public
+    /// functions use `DEFAULT_MEMORY_BUDGET`; here a small one shows where the run stops).
+    #[test]
+    fn steps_stop_at_the_memory_budget() {
+        let p: [[f64; 3]; 4] = [
+            [1.0, 1.0, 1.0],
+            [1.0, -1.0, -1.0],
+            [-1.0, 1.0, -1.0],
+            [-1.0, -1.0, 1.0],
+        ];
+        let fv = [0, 1, 2, 0, 3, 1, 0, 2, 3, 1, 3, 2];
+        let d = TopologyDescriptor::new(4, &[3; 4], &fv);
+        let mut adj = Adjacency::new("sqrt3", &d, 4, Some(3), false).unwrap();
+        assert!(step(&adj, &p, false, 1).is_ok());
+        adj.budget = 100;
+        assert!(matches!(
+            step(&adj, &p, false, 1),
+            Err(SchemeError::MemoryBudget {
+                level: 1,
+                budget: 100,
+                ..
+            })
+        ));
+        let mut adj = Adjacency::new("Doo-Sabin", &d, 4, None, false).unwrap();
+        adj.budget = 100;
+        assert!(matches!(
+            crate::dual::doo_sabin_step("Doo-Sabin", &adj, &p, 1),
+            Err(SchemeError::MemoryBudget { level: 1, .. })
+        ));
+        let mut adj = Adjacency::new("mid-edge", &d, 4, None, true).unwrap();
+        adj.budget = 100;
+        assert!(matches!(
+            crate::dual::mid_edge_step("mid-edge", &adj, &p, 1),
+            Err(SchemeError::MemoryBudget { level: 1, .. })
+        ));
+    }
 }

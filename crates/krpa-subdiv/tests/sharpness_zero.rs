@@ -107,11 +107,11 @@ fn own_schemes_check_tags_as_the_refiner_does() {
     assert!(
         matches!(
             e,
-            SchemeError::Faces(krpa_subdiv::SubdivError::NegativeSharpness {
+            krpa_subdiv::SubdivError::NegativeSharpness {
                 what: "crease",
                 index: 0,
                 ..
-            })
+            }
         ),
         "{e}"
     );
@@ -119,10 +119,10 @@ fn own_schemes_check_tags_as_the_refiner_does() {
     assert!(
         matches!(
             e,
-            SchemeError::Faces(krpa_subdiv::SubdivError::NanSharpness {
+            krpa_subdiv::SubdivError::NanSharpness {
                 what: "corner",
                 index: 0
-            })
+            }
         ),
         "{e}"
     );
@@ -130,10 +130,10 @@ fn own_schemes_check_tags_as_the_refiner_does() {
     assert!(
         matches!(
             e,
-            SchemeError::Faces(krpa_subdiv::SubdivError::TagLengthMismatch {
+            krpa_subdiv::SubdivError::TagLengthMismatch {
                 what: "creases",
                 ..
-            })
+            }
         ),
         "{e}"
     );

@@ -199,11 +199,11 @@ fn errors_name_the_element() {
     let d = TopologyDescriptor::new(3, &[3], &[0, 1, 5]);
     assert!(matches!(
         sqrt3(&d, &[[0.0; 3]; 3], 1),
-        Err(SchemeError::Faces(SubdivError::VertexOutOfRange {
+        Err(SubdivError::VertexOutOfRange {
             face: 0,
             corner: 2,
             ..
-        }))
+        })
     ));
     let d = TopologyDescriptor::new(3, &[3], &[0, 1, 1]);
     assert_eq!(
@@ -224,14 +224,11 @@ fn errors_name_the_element() {
     let d = TopologyDescriptor::new(3, &[3], &[0, 1]);
     assert!(matches!(
         sqrt3(&d, &[[0.0; 3]; 3], 1),
-        Err(SchemeError::Faces(SubdivError::IndexCountMismatch { .. }))
+        Err(SubdivError::IndexCountMismatch { .. })
     ));
     let d = TopologyDescriptor::new(3, &[2], &[0, 1]);
     assert!(matches!(
         sqrt3(&d, &[[0.0; 3]; 3], 1),
-        Err(SchemeError::Faces(SubdivError::DegenerateFace {
-            face: 0,
-            size: 2
-        }))
+        Err(SubdivError::DegenerateFace { face: 0, size: 2 })
     ));
 }
