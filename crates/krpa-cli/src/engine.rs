@@ -8,12 +8,8 @@
 use std::time::Instant;
 
 use krpa_mesh::obj::ObjData;
-use krpa_mesh::tags::{
-    CreaseMethod, EdgeCrease, InterpolateBoundary, SubdivTags, TriangleSubdivision as TagTriangles,
-};
-use krpa_scheme::{
-    BoundaryInterpolation, CreasingMethod, Options, SchemeKind, TriangleSubdivision,
-};
+use krpa_mesh::tags::{EdgeCrease, SubdivTags};
+use krpa_scheme::{BoundaryInterpolation, CreasingMethod, Options, SchemeKind};
 use krpa_subdiv::{
     DEFAULT_MEMORY_BUDGET, Level, LevelEstimate, PrimvarRefiner, Refiner, SubdivError,
     TopologyDescriptor,
@@ -49,33 +45,22 @@ pub fn options(
     boundary: Option<Boundary>,
     creasing: Option<Creasing>,
 ) -> Options {
-    let boundary = match boundary {
-        Some(Boundary::None) => BoundaryInterpolation::None,
-        Some(Boundary::EdgeOnly) => BoundaryInterpolation::EdgeOnly,
-        Some(Boundary::EdgeAndCorner) => BoundaryInterpolation::EdgeAndCorner,
-        None => match tags.interpolate_boundary {
-            Some(InterpolateBoundary::None) => BoundaryInterpolation::None,
-            Some(InterpolateBoundary::EdgeAndCorner) => BoundaryInterpolation::EdgeAndCorner,
-            Some(InterpolateBoundary::EdgeOnly) | None => BoundaryInterpolation::EdgeOnly,
-        },
-    };
-    let creasing = match creasing {
-        Some(Creasing::Uniform) => CreasingMethod::Uniform,
-        Some(Creasing::Chaikin) => CreasingMethod::Chaikin,
-        None => match tags.crease_method {
-            Some(CreaseMethod::Chaikin) => CreasingMethod::Chaikin,
-            Some(CreaseMethod::Uniform) | None => CreasingMethod::Uniform,
-        },
-    };
-    let triangle_subdivision = match tags.smooth_triangles {
-        Some(TagTriangles::Smooth) => TriangleSubdivision::Smooth,
-        Some(TagTriangles::Catmark) | None => TriangleSubdivision::Catmark,
-    };
-    Options {
-        boundary,
-        creasing,
-        triangle_subdivision,
+    // The file's tags through the library's one conversion; the flags over them.
+    let mut o = krpa_subdiv::options_from_tags(tags);
+    if let Some(b) = boundary {
+        o.boundary = match b {
+            Boundary::None => BoundaryInterpolation::None,
+            Boundary::EdgeOnly => BoundaryInterpolation::EdgeOnly,
+            Boundary::EdgeAndCorner => BoundaryInterpolation::EdgeAndCorner,
+        };
     }
+    if let Some(c) = creasing {
+        o.creasing = match c {
+            Creasing::Uniform => CreasingMethod::Uniform,
+            Creasing::Chaikin => CreasingMethod::Chaikin,
+        };
+    }
+    o
 }
 
 /// Vertex, edge and face counts of a level.
@@ -355,35 +340,27 @@ fn level_tags(lv: &Level, job: &Job) -> SubdivTags {
         .filter(|&v| lv.vertex_sharpness(v) > 0.0 && !corner_implied(v))
         .map(|v| (v as u32, sharpness_f64(lv.vertex_sharpness(v))))
         .collect();
-    SubdivTags {
+    let mut tags = SubdivTags {
         creases,
         corners,
         holes: (0..lv.num_faces())
             .filter(|&f| lv.is_face_hole(f))
             .map(|f| f as u32)
             .collect(),
-        interpolate_boundary: Some(match o.boundary {
-            BoundaryInterpolation::None => InterpolateBoundary::None,
-            BoundaryInterpolation::EdgeOnly => InterpolateBoundary::EdgeOnly,
-            BoundaryInterpolation::EdgeAndCorner => InterpolateBoundary::EdgeAndCorner,
-        }),
-        crease_method: Some(match o.creasing {
-            CreasingMethod::Uniform => CreaseMethod::Uniform,
-            CreasingMethod::Chaikin => CreaseMethod::Chaikin,
-        }),
-        smooth_triangles: (job.scheme == SchemeKind::CatmullClark).then_some(
-            match o.triangle_subdivision {
-                TriangleSubdivision::Catmark => TagTriangles::Catmark,
-                TriangleSubdivision::Smooth => TagTriangles::Smooth,
-            },
-        ),
         ..Default::default()
+    };
+    krpa_subdiv::options_to_tags(&o, &mut tags);
+    // `smoothtriangles` only means something to Catmull-Clark.
+    if job.scheme != SchemeKind::CatmullClark {
+        tags.smooth_triangles = None;
     }
+    tags
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use krpa_mesh::tags::InterpolateBoundary;
 
     #[test]
     fn budget_projection_counts_like_the_refiner() {

@@ -74,7 +74,7 @@ pub use error::SubdivError;
 pub use kobbelt::kobbelt;
 pub use level::Level;
 #[cfg(feature = "mesh")]
-pub use mesh::{MeshConversionError, MeshTopology};
+pub use mesh::{MeshConversionError, MeshTopology, options_from_tags, options_to_tags};
 pub use polymesh::{PolyMesh, SchemeError};
 pub use primvar::{Primvar, PrimvarRefiner};
 pub use refine::{

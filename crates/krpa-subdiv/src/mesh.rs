@@ -7,7 +7,7 @@
 //!   level's tags, so that refining it again continues the same surface.
 
 use crate::{Refiner, SubdivError, TopologyDescriptor};
-use krpa_mesh::tags::{CreaseMethod, InterpolateBoundary};
+use krpa_mesh::tags::{CreaseMethod, InterpolateBoundary, SubdivTags};
 use krpa_mesh::{FaceId, MeshError, SurfaceMesh, VertexId};
 use krpa_scheme::{
     BoundaryInterpolation, CreasingMethod, Options, SchemeKind, TriangleSubdivision,
@@ -162,7 +162,28 @@ impl MeshTopology {
 
 /// The mesh's options over [`Options::default`].
 fn mesh_options(mesh: &SurfaceMesh) -> Options {
-    let tags = mesh.subdivision_options();
+    options_from_tags(mesh.subdivision_options())
+}
+
+/// The [`Options`] that a file's mesh-wide tags give (`interpolateboundary`,
+/// `creasemethod`, `smoothtriangles`, in OpenSubdiv's meaning), each over
+/// [`Options::default`] when absent: the one conversion from the file-syntax layer's
+/// enums ([`krpa_mesh::tags`]) to the rules' ([`krpa_scheme`]). Element tags (creases,
+/// corners, holes) go through [`MeshTopology`] or a [`TopologyDescriptor`].
+///
+/// ```
+/// use krpa_mesh::tags::{CreaseMethod, SubdivTags};
+/// use krpa_scheme::{BoundaryInterpolation, CreasingMethod};
+/// let mut tags = SubdivTags::default();
+/// tags.crease_method = Some(CreaseMethod::Chaikin);
+/// let o = krpa_subdiv::options_from_tags(&tags);
+/// assert_eq!(o.creasing, CreasingMethod::Chaikin);
+/// assert_eq!(o.boundary, BoundaryInterpolation::EdgeOnly); // the default
+/// let mut back = SubdivTags::default();
+/// krpa_subdiv::options_to_tags(&o, &mut back);
+/// assert_eq!(krpa_subdiv::options_from_tags(&back), o);
+/// ```
+pub fn options_from_tags(tags: &SubdivTags) -> Options {
     let mut o = Options::default();
     if let Some(b) = tags.interpolate_boundary {
         o.boundary = match b {
@@ -184,6 +205,32 @@ fn mesh_options(mesh: &SurfaceMesh) -> Options {
         };
     }
     o
+}
+
+/// Writes `options` as the mesh-wide tags `interpolateboundary`, `creasemethod` and
+/// `smoothtriangles` of `tags` (all three set; the element tags are left alone): the
+/// inverse of [`options_from_tags`].
+///
+/// ```
+/// use krpa_mesh::tags::{InterpolateBoundary, SubdivTags};
+/// let mut tags = SubdivTags::default();
+/// krpa_subdiv::options_to_tags(&krpa_scheme::Options::default(), &mut tags);
+/// assert_eq!(tags.interpolate_boundary, Some(InterpolateBoundary::EdgeOnly));
+/// ```
+pub fn options_to_tags(options: &Options, tags: &mut SubdivTags) {
+    tags.interpolate_boundary = Some(match options.boundary {
+        BoundaryInterpolation::None => InterpolateBoundary::None,
+        BoundaryInterpolation::EdgeOnly => InterpolateBoundary::EdgeOnly,
+        BoundaryInterpolation::EdgeAndCorner => InterpolateBoundary::EdgeAndCorner,
+    });
+    tags.crease_method = Some(match options.creasing {
+        CreasingMethod::Uniform => CreaseMethod::Uniform,
+        CreasingMethod::Chaikin => CreaseMethod::Chaikin,
+    });
+    tags.smooth_triangles = Some(match options.triangle_subdivision {
+        TriangleSubdivision::Catmark => krpa_mesh::tags::TriangleSubdivision::Catmark,
+        TriangleSubdivision::Smooth => krpa_mesh::tags::TriangleSubdivision::Smooth,
+    });
 }
 
 impl Refiner {
@@ -270,20 +317,7 @@ impl Refiner {
                 m.set_hole(FaceId(f as u32), true);
             }
         }
-        let tags = m.subdivision_options_mut();
-        tags.interpolate_boundary = Some(match options.boundary {
-            BoundaryInterpolation::None => InterpolateBoundary::None,
-            BoundaryInterpolation::EdgeOnly => InterpolateBoundary::EdgeOnly,
-            BoundaryInterpolation::EdgeAndCorner => InterpolateBoundary::EdgeAndCorner,
-        });
-        tags.crease_method = Some(match options.creasing {
-            CreasingMethod::Uniform => CreaseMethod::Uniform,
-            CreasingMethod::Chaikin => CreaseMethod::Chaikin,
-        });
-        tags.smooth_triangles = Some(match options.triangle_subdivision {
-            TriangleSubdivision::Catmark => krpa_mesh::tags::TriangleSubdivision::Catmark,
-            TriangleSubdivision::Smooth => krpa_mesh::tags::TriangleSubdivision::Smooth,
-        });
+        options_to_tags(&options, m.subdivision_options_mut());
         Ok(m)
     }
 }
