@@ -218,14 +218,14 @@ fn refiner_refuses_more_levels_than_the_budget_holds() {
     // A growing mesh stops at the per-level budget, as before.
     let d = TopologyDescriptor::new(3, &[3], &[0, 1, 2]);
     let mut r = Refiner::new(SchemeKind::Loop, Options::default(), &d).unwrap();
+    r.set_memory_budget(1 << 20);
     let e = r.refine_uniform(40).unwrap_err();
+    // Level 7 of one triangle has 4^7 faces: about 1.3 MB of topology.
     assert!(
-        matches!(
-            e,
-            SubdivError::MemoryBudget { .. } | SubdivError::TooLarge { .. }
-        ),
+        matches!(e, SubdivError::MemoryBudget { level: 7, .. }),
         "{e}"
     );
+    assert_eq!(r.num_levels(), 7);
 }
 
 fn cube() -> (MeshSoup, Vec<DVec3>) {
