@@ -293,6 +293,38 @@ pub(crate) mod calls {
     }
 }
 
+/// `krpa_osd_fvar_refine` over the marshalled soup and a channel of `values` (three doubles
+/// each) and `indices` (one per face-vertex).
+pub(crate) fn fvar_refine(
+    soup: &MeshSoup,
+    o: &sys::OsdOptions,
+    mode: i32,
+    values: &[f64],
+    indices: &[i32],
+    level: i32,
+    limit: bool,
+) -> Result<RawResult, FfiError> {
+    let library = Library::OpenSubdiv;
+    if !values.len().is_multiple_of(3) || values.len() / 3 > i32::MAX as usize {
+        return Err(FfiError::BadArgument {
+            library,
+            message: "fvar values must be three doubles each, at most i32::MAX of them".into(),
+        });
+    }
+    let c = sys::FVarChannel {
+        mode,
+        num_values: (values.len() / 3) as i32,
+        values: values.as_ptr(),
+        value_indices: indices.as_ptr(),
+    };
+    with_topology(library, soup, |t, out| {
+        // SAFETY: `t`, `o` and `c` point into values that live through the call; `c`'s
+        // arrays hold `num_values` values of three doubles and, as the caller checked, one
+        // index per face-vertex of the soup; the shim keeps no pointer after returning.
+        unsafe { sys::krpa_osd_fvar_refine(t, o, &c, level, i32::from(limit), out) }
+    })
+}
+
 pub(crate) mod bench {
     //! Safe wrappers of the benchmark entry points (`shim/bench.cpp`), kept apart from the
     //! oracle calls above. Every pointer points into a live Rust value for the duration of
@@ -328,6 +360,22 @@ pub(crate) mod bench {
         };
         status(library, s)?;
         Ok((n.max(0) as usize, sum))
+    }
+
+    pub(crate) fn subdivide_obj(
+        library: Library,
+        t: &sys::Topology,
+        o: &sys::OsdOptions,
+        level: i32,
+        path: &std::ffi::CStr,
+    ) -> Result<u64, FfiError> {
+        let mut bytes = 0i64;
+        // SAFETY: see the module note; `path` is a NUL-terminated string that outlives the
+        // call and `bytes` a live local.
+        let s =
+            unsafe { sys::krpa_osd_bench_subdivide_obj(t, o, level, path.as_ptr(), &mut bytes) };
+        status(library, s)?;
+        Ok(bytes.max(0) as u64)
     }
 
     /// A shim-owned stencil table, freed on drop.

@@ -110,6 +110,28 @@ unsafe extern "C" {
     ) -> c_int;
 }
 
+// ---- Face-varying refinement (shim/osd_fvar.cpp, krpa_ffi_fvar.h); used by `fvar`. ----
+
+/// One face-varying channel (`krpa_fvar_channel`).
+#[repr(C)]
+pub(crate) struct FVarChannel {
+    pub mode: i32,
+    pub num_values: i32,
+    pub values: *const f64,
+    pub value_indices: *const i32,
+}
+
+unsafe extern "C" {
+    pub(crate) fn krpa_osd_fvar_refine(
+        t: *const Topology,
+        o: *const OsdOptions,
+        c: *const FVarChannel,
+        level: i32,
+        limit: i32,
+        out: *mut *mut KrpaResult,
+    ) -> c_int;
+}
+
 // ---- Benchmark entry points (shim/bench.cpp); used by `osd_bench` only. ----
 
 /// Opaque stencil table kept by the shim for repeated application.
@@ -142,4 +164,11 @@ unsafe extern "C" {
         num_dst: i32,
     ) -> c_int;
     pub(crate) fn krpa_osd_bench_stencils_free(h: *mut BenchStencils);
+    pub(crate) fn krpa_osd_bench_subdivide_obj(
+        t: *const Topology,
+        o: *const OsdOptions,
+        level: i32,
+        path: *const std::ffi::c_char,
+        bytes: *mut i64,
+    ) -> c_int;
 }

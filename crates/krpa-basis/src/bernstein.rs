@@ -85,6 +85,10 @@ pub(crate) fn fill_bernstein<S: Real>(n: usize, t: S, out: &mut [S]) {
 /// All Bernstein polynomials of degree `n` at `t` as a vector of length `n + 1` (see
 /// [`bernstein_all_into`]).
 ///
+/// # Panics
+/// When the output size `n + 1` overflows `usize` or cannot be allocated (the size is the
+/// caller's; no input data can cause it).
+///
 /// ```
 /// use krpa_basis::bernstein_all;
 /// let b = bernstein_all(2, 0.25_f64);
@@ -102,6 +106,10 @@ pub fn bernstein_all<S: Real>(n: usize, t: S) -> Vec<S> {
 /// The single Bernstein polynomial `B_{i,n}(t)`, 0 for `i > n` (*The NURBS Book* A1.2: the
 /// same triangular recurrence, restricted to the entries that reach `B_{i,n}`). `t` is not
 /// clamped.
+///
+/// # Panics
+/// When the output size `n + 1` overflows `usize` or cannot be allocated (the size is the
+/// caller's; no input data can cause it).
 ///
 /// ```
 /// use krpa_basis::bernstein;
@@ -132,6 +140,10 @@ pub fn bernstein<S: Real>(i: usize, n: usize, t: S) -> S {
 /// `B'_{i,m} = m (B_{i-1,m-1} - B_{i,m-1})` (with `B_{-1,m-1} = B_{m,m-1} = 0`) `r` times,
 /// for `m = n - r + 1, ..., n` (Farin, *CAGD*, section 5.3; *The NURBS Book* eq. 1.9). `t` is
 /// not clamped.
+///
+/// # Panics
+/// When the output size `(k + 1) (n + 1)` overflows `usize` or cannot be allocated (the size is the
+/// caller's; no input data can cause it).
 ///
 /// ```
 /// use krpa_basis::bernstein_ders;
@@ -189,6 +201,10 @@ pub fn bernstein_ders<S: Real>(n: usize, t: S, k: usize) -> Vec<Vec<S>> {
 /// (*The NURBS Book* eq. 5.41 with `t = 1`; Farin, *CAGD*, section 5.1). Row `i` holds the
 /// weights of output point `Q_i`; every row sums to one.
 ///
+/// # Panics
+/// When `n + 1` exceeds [`MAX_ELEVATED_DEGREE`], as [`elevation_matrix_by`] (a caller bug;
+/// [`elevate_bezier_points`] has no limit).
+///
 /// ```
 /// use krpa_basis::elevation_matrix;
 /// let e = elevation_matrix::<f64>(1);
@@ -201,6 +217,11 @@ pub fn elevation_matrix<S: Real>(n: usize) -> Vec<Vec<S>> {
 /// The matrix of `r`-fold degree elevation, of size `(n + r + 1) x (n + 1)`:
 /// `Q_i = sum_j C(n, j) C(r, i - j) / C(n + r, i) P_j`, the sum over
 /// `max(0, i - r) <= j <= min(n, i)` (*The NURBS Book* eq. 5.36). `r = 0` gives the identity.
+///
+/// # Panics
+/// If `n + r` exceeds [`MAX_ELEVATED_DEGREE`] (a caller bug: the matrix would have more
+/// than a million entries and its binomials would overflow);
+/// [`elevate_bezier_points_by`] checks the degree and returns an error instead.
 ///
 /// ```
 /// use krpa_basis::{elevation_matrix, elevation_matrix_by};
@@ -216,16 +237,35 @@ pub fn elevation_matrix<S: Real>(n: usize) -> Vec<Vec<S>> {
 /// }
 /// ```
 pub fn elevation_matrix_by<S: Real>(n: usize, r: usize) -> Vec<Vec<S>> {
-    let mut e = vec![vec![S::zero(); n + 1]; n + r + 1];
+    let degree = match n.checked_add(r) {
+        Some(d) if d <= MAX_ELEVATED_DEGREE => d,
+        _ => panic!(
+            "elevation_matrix_by: degree {n} + {r} exceeds MAX_ELEVATED_DEGREE = {MAX_ELEVATED_DEGREE}"
+        ),
+    };
+    let mut e = vec![vec![S::zero(); n + 1]; degree + 1];
     for (i, row) in e.iter_mut().enumerate() {
-        let denom: S = binomial(n + r, i);
+        // The weights are hypergeometric probabilities (at most 1); the binomials are
+        // formed in f64, where they stay finite up to MAX_ELEVATED_DEGREE, so the weights
+        // are right in f32 too.
+        let denom: f64 = binomial(degree, i);
         let lo = i.saturating_sub(r);
         for (j, eij) in row.iter_mut().enumerate().take(n.min(i) + 1).skip(lo) {
-            *eij = binomial::<S>(n, j) * binomial::<S>(r, i - j) / denom;
+            *eij = S::from_f64(binomial::<f64>(n, j) * binomial::<f64>(r, i - j) / denom);
         }
     }
     e
 }
+
+/// The highest degree that [`elevation_matrix_by`] and [`elevate_bezier_points_by`] build:
+/// their weights `C(n, j) C(r, i - j) / C(n + r, i)` are formed from binomial coefficients
+/// in `f64`, which overflow beyond degree 1029.
+///
+/// ```
+/// use krpa_basis::{MAX_ELEVATED_DEGREE, binomial};
+/// assert!(binomial::<f64>(MAX_ELEVATED_DEGREE, MAX_ELEVATED_DEGREE / 2).is_finite());
+/// ```
+pub const MAX_ELEVATED_DEGREE: usize = 1000;
 
 /// Raises the degree of a Bezier control polygon by one: `n + 1` points in, `n + 2` out,
 /// describing the same polynomial (see [`elevation_matrix`] for the formula). The end points
@@ -268,10 +308,12 @@ pub fn elevate_bezier_points<P: Linear>(points: &[P]) -> Result<Vec<P>, BasisErr
 /// [`elevation_matrix_by`] for the formula); `r = 0` returns a copy.
 ///
 /// # Errors
-/// [`BasisError::NoPoints`] for an empty slice.
+/// [`BasisError::NoPoints`] for an empty slice; [`BasisError::TooLarge`] when the degree
+/// `n + r` overflows or exceeds [`MAX_ELEVATED_DEGREE`].
 ///
 /// ```
 /// use krpa_basis::{elevate_bezier_points, elevate_bezier_points_by};
+/// assert!(elevate_bezier_points_by(&[0.0_f64, 1.0], usize::MAX).is_err());
 /// let p = [1.0_f64, 3.0, 2.0];
 /// let twice = elevate_bezier_points(&elevate_bezier_points(&p).unwrap()).unwrap();
 /// let once = elevate_bezier_points_by(&p, 2).unwrap();
@@ -286,6 +328,15 @@ pub fn elevate_bezier_points_by<P: Linear>(points: &[P], r: usize) -> Result<Vec
         });
     }
     let n = points.len() - 1;
+    match n.checked_add(r) {
+        Some(d) if d <= MAX_ELEVATED_DEGREE => {}
+        d => {
+            return Err(BasisError::TooLarge {
+                what: "elevated Bezier degree",
+                count: d.unwrap_or(usize::MAX),
+            });
+        }
+    }
     let e = elevation_matrix_by::<P::Scalar>(n, r);
     Ok(apply_matrix(&e, points))
 }
@@ -307,6 +358,10 @@ pub(crate) fn apply_matrix<P: Linear>(m: &[Vec<P::Scalar>], p: &[P]) -> Vec<P> {
 /// `a_j = C(n, j) Delta^j b_0` (Farin, *CAGD*, section 5.5; *The NURBS Book* eq. 6.7 for
 /// the cubic case). Row `j` is the coefficient of `t^j`; column `i` is the power expansion of
 /// `B_{i,n}`.
+///
+/// # Panics
+/// When the output size `(n + 1)^2` overflows `usize` or cannot be allocated (the size is the
+/// caller's; no input data can cause it).
 ///
 /// ```
 /// use krpa_basis::bernstein_to_power_matrix;
@@ -330,6 +385,10 @@ pub fn bernstein_to_power_matrix<S: Real>(n: usize) -> Vec<Vec<S>> {
 /// coefficients: `b = M^{-1} a` with `b_i = sum_{j <= i} C(i, j) / C(n, j) a_j` (Farin,
 /// *CAGD*, section 5.5), which follows from `t^j = sum_{i >= j} C(i, j) / C(n, j) B_{i,n}(t)`.
 /// It is lower triangular with unit first column.
+///
+/// # Panics
+/// When the output size `(n + 1)^2` overflows `usize` or cannot be allocated (the size is the
+/// caller's; no input data can cause it).
 ///
 /// ```
 /// use krpa_basis::power_to_bernstein_matrix;

@@ -29,6 +29,7 @@
 //! assert_eq!(bernstein_all(3, 0.5), vec![0.125, 0.375, 0.375, 0.125]);
 //! ```
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 // The algorithms follow the published index notation (The NURBS Book, Farin); iterator
 // rewrites of those loops would obscure the correspondence with the references.
 #![allow(clippy::needless_range_loop)]
@@ -41,10 +42,13 @@ mod knots;
 pub mod matrix;
 pub mod triangle;
 
+#[cfg(feature = "serde")]
+mod serde_impls;
 pub use bernstein::{
-    bernstein, bernstein_all, bernstein_all_into, bernstein_ders, bernstein_to_power_matrix,
-    bezier_to_power, binomial, elevate_bezier_points, elevate_bezier_points_by, elevation_matrix,
-    elevation_matrix_by, horner, power_to_bernstein_matrix, power_to_bezier,
+    MAX_ELEVATED_DEGREE, bernstein, bernstein_all, bernstein_all_into, bernstein_ders,
+    bernstein_to_power_matrix, bezier_to_power, binomial, elevate_bezier_points,
+    elevate_bezier_points_by, elevation_matrix, elevation_matrix_by, horner,
+    power_to_bernstein_matrix, power_to_bezier,
 };
 pub use blossom::{bezier_blossom, bspline_blossom};
 pub use error::BasisError;

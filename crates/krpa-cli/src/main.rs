@@ -7,7 +7,93 @@
 //! subdivision whose estimated memory passes the budget); 4 internal (a feature this build does not have yet, such
 //! as a subdivision scheme whose engine has not landed, or a bug). Every error is one line
 //! on stderr.
+//!
+//! The command's own faults: an unwritable stderr is ignored (the exit code still tells);
+//! a closed stdout pipe (`krpa info x.obj | head -c1`) ends the command quietly with exit 0,
+//! as `cat` and `ls` end under SIGPIPE without a message; any other stdout failure (a full
+//! disk, `> /dev/full`) is exit 3 with one line on stderr. SIGINT, SIGTERM and SIGHUP
+//! remove the temporary file of an output being written (`.NAME.PID.tmp`) and then end
+//! the process as the signal does by default; SIGKILL cannot be caught, so it leaves that
+//! temporary file (never a partial output under the real name). Inputs must be regular
+//! files or pipes (a device such as `/dev/zero` is bad input) within the memory budget;
+//! an output that is a symlink is written through to its target, the link kept.
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+
+use std::io::Write as _;
+use std::sync::Mutex;
+
+/// The first error writing to stdout; later output is dropped.
+static STDOUT_ERROR: Mutex<Option<std::io::Error>> = Mutex::new(None);
+
+/// Writes one line to stdout without panicking: a failure is kept for [`main`] to report.
+pub fn print_out(args: std::fmt::Arguments<'_>) {
+    let mut failed = STDOUT_ERROR.lock().unwrap_or_else(|e| e.into_inner());
+    if failed.is_none()
+        && let Err(e) = writeln!(std::io::stdout().lock(), "{args}")
+    {
+        *failed = Some(e);
+    }
+}
+
+/// Standard output as a [`std::io::Write`] that never fails: the first error is kept for [`main`]
+/// to report, as [`print_out`] does (a closed pipe ends quietly, a full disk is exit 3), and
+/// later bytes are dropped. Mesh files written to `-` go through it.
+pub struct StdoutSink;
+
+impl std::io::Write for StdoutSink {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        let mut failed = STDOUT_ERROR.lock().unwrap_or_else(|e| e.into_inner());
+        if failed.is_none()
+            && let Err(e) = std::io::stdout().lock().write_all(buf)
+        {
+            *failed = Some(e);
+        }
+        Ok(buf.len())
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        let mut failed = STDOUT_ERROR.lock().unwrap_or_else(|e| e.into_inner());
+        if failed.is_none()
+            && let Err(e) = std::io::stdout().lock().flush()
+        {
+            *failed = Some(e);
+        }
+        Ok(())
+    }
+}
+
+/// Writes one line to stderr, ignoring failure (there is nowhere left to report it).
+pub fn print_err(args: std::fmt::Arguments<'_>) {
+    let _ = writeln!(std::io::stderr().lock(), "{args}");
+}
+
+// These two shadow the standard macros in every module of this crate (declared below), so
+// that no output of the command can panic on a closed or full stream, which the standard
+// macros do (and a panic while reporting a panic aborts).
+macro_rules! println {
+    () => { $crate::print_out(format_args!("")) };
+    ($($t:tt)*) => { $crate::print_out(format_args!($($t)*)) };
+}
+macro_rules! eprintln {
+    () => { $crate::print_err(format_args!("")) };
+    ($($t:tt)*) => { $crate::print_err(format_args!($($t)*)) };
+}
+
+/// Removes the temporary files of outputs being written when SIGINT, SIGTERM or SIGHUP
+/// arrives, then ends the process as that signal does by default.
+fn install_signal_cleanup() {
+    use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
+    let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGINT, SIGTERM, SIGHUP]) else {
+        return;
+    };
+    std::thread::spawn(move || {
+        if let Some(sig) = signals.forever().next() {
+            krpa_mesh::remove_temporary_files();
+            let _ = signal_hook::low_level::emulate_default_handler(sig);
+            std::process::exit(128 + sig);
+        }
+    });
+}
 
 mod commands;
 mod engine;
@@ -56,6 +142,9 @@ extension, unwritable output, a mesh the scheme cannot take, a run over the memo
     after_help = EXIT_CODES
 )]
 struct Cli {
+    /// The format of `-` (standard input or output), for any command's mesh paths.
+    #[arg(long, global = true, value_enum)]
+    format: Option<meshio::Format>,
     #[command(subcommand)]
     command: Command,
 }
@@ -117,14 +206,20 @@ pub enum Creasing {
     Chaikin,
 }
 
+/// `WIDTHxHEIGHT`, checked against the renderer's own limits (with the supersampling
+/// `render` uses), so that every size accepted here renders.
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
-    let bad = || format!("size `{s}` is not WIDTHxHEIGHT with each side 1 to 8192");
+    let bad = || {
+        format!(
+            "size `{s}` is not WIDTHxHEIGHT with each side 1 to {}",
+            krpa_render::MAX_SIDE
+        )
+    };
     let (w, h) = s.split_once(['x', 'X']).ok_or_else(bad)?;
     let w: u32 = w.parse().map_err(|_| bad())?;
     let h: u32 = h.parse().map_err(|_| bad())?;
-    if !(1..=8192).contains(&w) || !(1..=8192).contains(&h) {
-        return Err(bad());
-    }
+    krpa_render::check_image_size(w, h, krpa_render::RenderOptions::default().supersample)
+        .map_err(|e| e.to_string())?;
     Ok((w, h))
 }
 
@@ -171,21 +266,33 @@ The output is the last level: its faces (hole faces stay, tagged `t hole`, as Op
     /// Print counts, Euler characteristic, genus, components, boundary loops, histograms,
     /// creases, non-manifold elements and the bounding box of a mesh.
     Info {
-        /// Input mesh (.obj, .off or .ply).
+        /// Input mesh (.obj, .off, .ply or .stl; `-` with --format).
         input: PathBuf,
         /// Print one JSON object instead of text.
         #[arg(long)]
         json: bool,
     },
-    /// Convert a mesh between OBJ, OFF and PLY (by extension).
+    /// Convert a mesh between OBJ, OFF, PLY and STL, or export it as glTF (by extension).
     #[command(
-        after_help = "OFF and PLY hold no subdivision tags, texture coordinates or normals; when converting an OBJ that has them, one note on stderr says what was dropped."
+        after_help = "Formats by extension: .obj, .off, .ply (ASCII up to 10000 vertices plus faces, binary little-endian beyond), .stl (read ASCII or binary, written binary), .gltf and .glb (glTF 2.0, written only; normals and texture coordinates kept, polygons cut into fans). `-` reads standard input or writes standard output, with --format. OFF and STL hold no subdivision tags or texture coordinates, OFF no normals; PLY holds texture coordinates (per vertex, or per corner at seams), normals and colours but no tags; OBJ holds no colours. When a conversion drops something, one note on stderr says what."
     )]
     Convert {
-        /// Input mesh (.obj, .off or .ply).
+        /// Input mesh (.obj, .off, .ply or .stl; `-` with --format).
         input: PathBuf,
-        /// Output mesh (.obj, .off or .ply; .ply is written as ASCII).
+        /// Output mesh (.obj, .off, .ply, .stl, .gltf or .glb; `-` with --format; .ply is ASCII
+        /// for small meshes, binary for large).
         output: PathBuf,
+    },
+    /// Cut every polygon of a mesh into triangles.
+    Triangulate {
+        /// Input mesh (.obj, .off, .ply or .stl; `-` with --format).
+        input: PathBuf,
+        /// Output mesh (by extension; `-` with --format).
+        output: PathBuf,
+        /// Ear clipping in the plane of each face (for non-convex polygons) instead of fans
+        /// from the first corner.
+        #[arg(long)]
+        ears: bool,
     },
     /// Render a mesh to PNG: shaded faces, creases highlighted, optional wireframe.
     Render {
@@ -226,6 +333,7 @@ The output is the last level: its faces (hole faces stay, tagged `t hole`, as Op
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
+    meshio::set_stdio_format(cli.format);
     match cli.command {
         Command::Subdivide {
             scheme,
@@ -250,6 +358,11 @@ fn run(cli: Cli) -> Result<(), CliError> {
         }),
         Command::Info { input, json } => info::info(&input, json),
         Command::Convert { input, output } => commands::convert(&input, &output),
+        Command::Triangulate {
+            input,
+            output,
+            ears,
+        } => commands::triangulate(&input, &output, ears),
         Command::Render {
             input,
             output,
@@ -278,8 +391,13 @@ fn run(cli: Cli) -> Result<(), CliError> {
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(c) => c,
-        Err(e) => e.exit(),
+        Err(e) => {
+            // clap prints help to stdout and errors to stderr; neither may panic.
+            let _ = e.print();
+            return ExitCode::from(if e.use_stderr() { 2 } else { 0 });
+        }
     };
+    install_signal_cleanup();
     // A panic is a bug: report it on one line and exit with code 4.
     std::panic::set_hook(Box::new(|info| {
         let msg = info
@@ -294,8 +412,23 @@ fn main() -> ExitCode {
             .unwrap_or_default();
         eprintln!("krpa: internal error: {}{at}", msg.replace('\n', " "));
     }));
-    match std::panic::catch_unwind(|| run(cli)) {
-        Ok(Ok(())) => ExitCode::SUCCESS,
+    let result = std::panic::catch_unwind(|| run(cli));
+    let flushed = std::io::stdout().flush();
+    let stdout_error = STDOUT_ERROR
+        .lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .take()
+        .or(flushed.err());
+    match result {
+        Ok(Ok(())) => match stdout_error {
+            None => ExitCode::SUCCESS,
+            // The reader went away (`| head`): end quietly, as other Unix tools do.
+            Some(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+            Some(e) => {
+                eprintln!("krpa: cannot write to standard output: {e}");
+                ExitCode::from(3)
+            }
+        },
         Ok(Err(e)) => {
             eprintln!("krpa: {}", e.message().replace('\n', " "));
             ExitCode::from(e.code())

@@ -14,7 +14,6 @@ use krpa_subdiv::{PrimvarRefiner, Refiner, TopologyDescriptor};
 use krpa_testkit::compare::{compare_meshes, compare_points};
 use krpa_testkit::{Boundary, Creasing, TriangleWeights, data as testdata};
 
-
 fn krpa(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_krpa"))
         .args(args)
@@ -32,7 +31,9 @@ fn stderr(o: &Output) -> String {
 
 /// A test-data path (`tests/data/...`) as a string argument.
 fn data(rel: &str) -> String {
-    krpa_testkit::data::data_path(rel).to_string_lossy().into_owned()
+    krpa_testkit::data::data_path(rel)
+        .to_string_lossy()
+        .into_owned()
 }
 
 fn osd_shapes() -> Vec<PathBuf> {
@@ -345,7 +346,7 @@ fn every_bad_input_class_exits_3_with_one_line() {
         &krpa(&["convert", &cube, "/nonexistent/dir/x.off"]),
         "bad output dir",
     );
-    assert_bad_input(&krpa(&["convert", &cube, "x.stl"]), "bad output ext");
+    assert_bad_input(&krpa(&["convert", &cube, "x.xyz"]), "bad output ext");
     assert_bad_input(&krpa(&["render", &cube, "-o", "x.jpg"]), "render to jpg");
     // A directory leaves no temporary file behind when the rename fails.
     let target = dir.path().join("taken.off");
@@ -1033,4 +1034,50 @@ fn gallery_files_exist_decode_and_are_deterministic() {
     let mut listed = files.clone();
     listed.sort();
     assert_eq!(present, listed);
+}
+
+/// PLY keeps texture coordinates (per corner at the real UV seams of the production meshes)
+/// and normals: `convert` to PLY and back reads the same corner values, with no note.
+#[test]
+fn convert_to_ply_keeps_uvs_at_seams() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    for name in ["Bigguy", "ArmorGuy"] {
+        // (Bigguy is written as ASCII, ArmorGuy as binary.)
+        let input = data(&format!("meshes-uv/{name}.obj"));
+        let obj = krpa_mesh::obj::read_obj(&input).expect("obj");
+        let uvs = |d: &krpa_mesh::obj::ObjData| -> Vec<[f64; 2]> {
+            d.face_texcoords
+                .as_ref()
+                .expect("uv indices")
+                .iter()
+                .map(|&i| d.texcoords[i as usize])
+                .collect()
+        };
+        let out = dir.path().join(format!("{name}.ply"));
+        let o = krpa(&["convert", &input, out.to_str().expect("path")]);
+        assert_eq!(code(&o), 0, "{}", stderr(&o));
+        let back = krpa_mesh::formats::read_ply(&out).expect("ply");
+        assert_eq!(back.positions, obj.positions, "{name}");
+        assert_eq!(back.face_vertices, obj.face_vertices, "{name}");
+        assert_eq!(uvs(&back), uvs(&obj), "{name}");
+        // Binary PLY past 10000 vertices plus faces, ASCII below.
+        let head = std::fs::read(&out).expect("read");
+        let large = obj.positions.len() + obj.face_sizes.len() > 10_000;
+        let want: &[u8] = if large {
+            b"ply\nformat binary_little_endian 1.0\n"
+        } else {
+            b"ply\nformat ascii 1.0\n"
+        };
+        assert!(head.starts_with(want), "{name}");
+        // And back to OBJ: the same corner UVs.
+        let again = dir.path().join(format!("{name}.obj"));
+        let o = krpa(&[
+            "convert",
+            out.to_str().expect("path"),
+            again.to_str().expect("path"),
+        ]);
+        assert_eq!(code(&o), 0, "{}", stderr(&o));
+        let round = krpa_mesh::obj::read_obj(&again).expect("obj");
+        assert_eq!(uvs(&round), uvs(&obj), "{name}");
+    }
 }

@@ -28,6 +28,7 @@
 //! assert!((curvature(&circle, 0.3).unwrap() - 0.5).abs() < 1e-12);
 //! ```
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 
 mod error;
 mod traits;
@@ -36,6 +37,7 @@ pub mod bezier;
 pub mod bspline;
 pub mod conics;
 pub mod continuity;
+pub mod evaluator;
 pub mod fit;
 pub mod geometry;
 pub mod hermite;
@@ -44,13 +46,23 @@ pub mod nearest;
 pub mod nurbs;
 pub mod subdivision;
 
+#[cfg(feature = "serde")]
+mod serde_impls;
 pub use error::CurveError;
 pub use traits::ParametricCurve;
+
+/// `t` clamped into `d`, NaN left as NaN (so that evaluation at NaN gives NaN; see
+/// [`ParametricCurve`]).
+#[inline(always)]
+pub(crate) fn clamp_nan<S: krpa_core::Real>(d: &krpa_core::Interval<S>, t: S) -> S {
+    if t.is_nan() { t } else { d.clamp(t) }
+}
 
 pub use bezier::*;
 pub use bspline::*;
 pub use conics::*;
 pub use continuity::*;
+pub use evaluator::*;
 pub use fit::*;
 pub use geometry::*;
 pub use hermite::*;

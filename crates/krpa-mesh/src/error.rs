@@ -4,7 +4,8 @@ use std::fmt;
 
 /// Why a line (or header, or byte range) of a mesh file could not be read.
 ///
-/// Carried inside [`MeshError::File`] together with the file name and the 1-based line.
+/// Carried inside [`MeshError::File`] together with the file name and the 1-based line, or
+/// inside [`MeshError::FileAtByte`] with the byte offset (binary PLY bodies).
 #[derive(Clone, Debug, PartialEq)]
 pub enum FileErrorKind {
     /// The file holds no vertices and no faces.
@@ -45,7 +46,7 @@ pub enum FileErrorKind {
         /// What is wrong.
         reason: String,
     },
-    /// A malformed OFF or PLY header.
+    /// A malformed OFF or PLY header (or a PLY list that does not fit its header).
     BadHeader {
         /// What is wrong.
         reason: String,
@@ -61,11 +62,6 @@ pub enum FileErrorKind {
     Truncated {
         /// What was being read.
         what: &'static str,
-    },
-    /// An error reported by the PLY parser.
-    Ply {
-        /// Its message.
-        message: String,
     },
 }
 
@@ -88,7 +84,6 @@ impl fmt::Display for FileErrorKind {
                 write!(f, "{what} count {count} is larger than the file can hold")
             }
             Self::Truncated { what } => write!(f, "file ends while reading {what}"),
-            Self::Ply { message } => write!(f, "PLY: {message}"),
         }
     }
 }
@@ -105,6 +100,17 @@ pub enum MeshError {
         file: String,
         /// 1-based line number, 0 if not applicable.
         line: usize,
+        /// What is wrong.
+        kind: FileErrorKind,
+    },
+    /// A binary file could not be parsed: file name, byte offset of the value being read,
+    /// and the reason.
+    #[error("{file}: byte {offset}: {kind}")]
+    FileAtByte {
+        /// File name, or `<string>` for in-memory input.
+        file: String,
+        /// 0-based byte offset from the start of the file.
+        offset: u64,
         /// What is wrong.
         kind: FileErrorKind,
     },
@@ -239,6 +245,34 @@ pub enum MeshError {
     AttributeExists {
         /// Its name.
         name: String,
+    },
+    /// A file is larger than the limit its reader was given (the memory budget).
+    #[error("{path}: {size} bytes or more, over the limit of {limit} bytes")]
+    TooLarge {
+        /// The file.
+        path: String,
+        /// Its size (for a pipe: the bytes read when the limit was passed).
+        size: u64,
+        /// The limit.
+        limit: u64,
+    },
+    /// An input that is not a regular file or a pipe (a directory, a device such as
+    /// `/dev/zero`, a socket).
+    #[error("{path}: {kind}")]
+    NotAFile {
+        /// The path.
+        path: String,
+        /// What it is.
+        kind: &'static str,
+    },
+    /// Data that the format cannot represent, so that it would not read back (for example
+    /// an OBJ tag string holding whitespace or `#`).
+    #[error("cannot write {what}: {reason}")]
+    Unwritable {
+        /// What was being written.
+        what: String,
+        /// Why it cannot be.
+        reason: String,
     },
     /// `validate()` found a broken invariant.
     #[error("invalid mesh: {0}")]

@@ -18,6 +18,7 @@
 //! assert!((k.gaussian - 0.25).abs() < 1e-12);
 //! ```
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 
 mod error;
 mod traits;
@@ -37,8 +38,17 @@ pub mod nurbs;
 pub mod tessellate;
 pub mod volume;
 
+#[cfg(feature = "serde")]
+mod serde_impls;
 pub use error::PatchError;
 pub use traits::ParametricSurface;
+
+/// `t` clamped into `d`, NaN left as NaN (evaluation at a NaN parameter gives NaN; see
+/// [`ParametricSurface`]).
+#[inline(always)]
+pub(crate) fn clamp_nan<S: krpa_core::Real>(d: &krpa_core::Interval<S>, t: S) -> S {
+    if t.is_nan() { t } else { d.clamp(t) }
+}
 
 pub use analytic::*;
 pub use bezier::*;

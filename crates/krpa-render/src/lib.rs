@@ -28,6 +28,7 @@
 //! assert!(text.starts_with("<?xml") && text.contains("<svg") && text.contains("<polyline"));
 //! ```
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 
 mod camera;
 mod color;
@@ -41,4 +42,7 @@ pub use camera::{Camera, Projection, View};
 pub use color::Rgb;
 pub use error::RenderError;
 pub use io::write_atomically;
-pub use raster::{Image, Lines, Points, RenderOptions, Scene, Shading, Surface, render};
+pub use raster::{
+    Image, Lines, MAX_SAMPLES, MAX_SIDE, Points, RenderOptions, Scene, Shading, Surface,
+    check_image_size, render,
+};

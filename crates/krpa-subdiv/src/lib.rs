@@ -46,12 +46,14 @@
 //! assert!((l1[0] - DVec3::splat(2.0 / 9.0)).length() < 1e-15);
 //! ```
 #![cfg_attr(not(test), warn(clippy::unwrap_used, clippy::expect_used))]
+#![cfg_attr(docsrs, feature(doc_cfg))]
 // Index loops mirror the CSR relations (several parallel arrays per component).
 #![allow(clippy::needless_range_loop)]
 
 mod butterfly;
 mod descriptor;
 mod dual;
+mod eigen;
 mod error;
 mod kobbelt;
 mod level;
@@ -64,16 +66,22 @@ mod primvar;
 mod refine;
 mod sqrt3;
 mod stencil;
+mod surface;
 mod warning;
 
 pub use butterfly::butterfly;
 pub use descriptor::TopologyDescriptor;
 pub use dual::{doo_sabin, mid_edge};
+pub use eigen::{
+    EigenAnalysis, EigenError, MAX_VALENCE, ReifTest, SubdivisionMatrix, VertexConfig,
+    eigenvalue_table,
+};
 
 pub use error::SubdivError;
 pub use kobbelt::kobbelt;
 pub use level::Level;
 #[cfg(feature = "mesh")]
+#[cfg_attr(docsrs, doc(cfg(feature = "mesh")))]
 pub use mesh::{MeshConversionError, MeshTopology, options_from_tags, options_to_tags};
 pub use polymesh::{PolyMesh, SchemeError};
 pub use primvar::{Primvar, PrimvarRefiner};
@@ -82,6 +90,9 @@ pub use refine::{
 };
 pub use sqrt3::{sqrt3, sqrt3_limit};
 pub use stencil::StencilTable;
+#[cfg(feature = "patch")]
+pub use surface::PatchExport;
+pub use surface::{Curvature, EvalError, LimitPoint, LimitSurface, Tessellation};
 pub use warning::TopologyWarning;
 
 /// The most vertices a face may have: 65535, OpenSubdiv's `Vtr::VALENCE_LIMIT`. The corner
