@@ -24,23 +24,60 @@ pub struct SubdivideArgs {
     pub limit: bool,
     pub threads: Option<u32>,
     pub stats: bool,
+    pub memory_budget: usize,
+    pub precision: krpa_mesh::Precision,
     pub input: PathBuf,
     pub output: PathBuf,
+}
+
+/// A progress bar on stderr, drawn only on a terminal and only for `large` runs.
+fn bar(large: bool, len: u64, template: &str) -> indicatif::ProgressBar {
+    if !(std::io::stderr().is_terminal() && large) {
+        return indicatif::ProgressBar::hidden();
+    }
+    let b = if len == 0 {
+        let b = indicatif::ProgressBar::new_spinner();
+        b.enable_steady_tick(std::time::Duration::from_millis(120));
+        b
+    } else {
+        indicatif::ProgressBar::new(len)
+    };
+    if let Ok(style) = indicatif::ProgressStyle::with_template(template) {
+        b.set_style(style);
+    }
+    b
 }
 
 /// Refines the input with krpa-subdiv and writes the last level (or its limit positions).
 ///
 /// Boundary mode and crease method come from the flags, else the file's tags, else
 /// edge-only and uniform. For OFF and PLY, which cannot tag holes, hole faces are left out
-/// of the output; OBJ keeps them with a `hole` tag. With `stats`, one JSON line on stderr
-/// gives the scheme, the counts of the base and the last level and the nanoseconds of each
-/// phase.
+/// of the output; OBJ keeps them with a `hole` tag. The run is held to
+/// `memory_budget` (the CLI's estimate of the whole run before refining, and the library's
+/// per-level topology budget while refining). With `stats`, one JSON line on stderr gives
+/// the scheme, the counts of the base and the last level and the nanoseconds of each phase,
+/// which add up to `total`.
 pub fn subdivide(a: &SubdivideArgs) -> Result<(), CliError> {
-    let t = Instant::now();
+    let start = Instant::now();
     let out_format = Format::of(&a.output)?;
+    if a.precision != krpa_mesh::Precision::Shortest && out_format != Format::Obj {
+        crate::warn(format!(
+            "--precision applies to OBJ output; {} is written with its own number format",
+            out_format.name().to_ascii_uppercase()
+        ));
+    }
+    let read_bar = bar(
+        std::fs::metadata(&a.input).is_ok_and(|m| m.len() > 20 << 20),
+        0,
+        "{spinner} reading {msg} {elapsed}",
+    );
+    read_bar.set_message(a.input.display().to_string());
     let (data, _) = read_mesh(&a.input)?;
-    let read_ns = nanos(t);
+    read_bar.finish_and_clear();
+    let read_ns = nanos(start);
     let name = a.input.display().to_string();
+    // The last level is large (about 250k faces): bars on a terminal.
+    let large = (data.face_vertices.len() as f64) * 4f64.powi(a.levels as i32 - 1) > 2.5e5;
     if let Some(own) = own::own(a.scheme) {
         if a.limit && !own.has_limit() {
             return Err(CliError::Internal(format!(
@@ -49,45 +86,44 @@ pub fn subdivide(a: &SubdivideArgs) -> Result<(), CliError> {
             )));
         }
         if a.boundary.is_some() || a.creasing.is_some() {
-            eprintln!(
-                "krpa: warning: --boundary and --creasing apply to catmull-clark, loop and bilinear; {} has its own boundary rule and no creases",
+            crate::warn(format!(
+                "--boundary and --creasing apply to catmull-clark, loop and bilinear; {} has its own boundary rule and no creases",
                 a.scheme.name()
-            );
+            ));
         }
-        let mut r = own::subdivide(
+        let b = bar(large, 0, "{spinner} subdividing {elapsed}");
+        let r = own::subdivide(
             &data,
             &name,
             a.scheme,
             own,
             a.levels,
-            krpa_subdiv::DEFAULT_MEMORY_BUDGET,
-        )?;
+            a.memory_budget,
+            a.stats,
+        );
+        b.finish_and_clear();
+        let mut r = r?;
         if a.limit {
             own::limit(&mut r, &name, a.scheme, own)?;
         }
         // The schemes of their own splits run on one thread.
-        return finish(a, r, read_ns, out_format, 1);
+        return finish(a, r, read_ns, out_format, 1, large, start);
     }
+    let t = Instant::now();
     let scheme = engine::kind(a.scheme)?;
     let options = engine::options(&data.tags, a.boundary, a.creasing);
     let job = engine::Job {
         limit: a.limit,
+        budget: a.memory_budget,
+        count_edges: a.stats,
         ..engine::Job::new(scheme, options, a.levels)
     };
     let steps = 2 * u64::from(a.levels) + u64::from(a.limit);
-    // A bar only on a terminal and only when the last level is large (about 250k faces).
-    let large = (data.face_vertices.len() as f64) * 4f64.powi(a.levels as i32 - 1) > 2.5e5;
-    let bar = if std::io::stderr().is_terminal() && large && steps > 0 {
-        let b = indicatif::ProgressBar::new(steps);
-        if let Ok(style) =
-            indicatif::ProgressStyle::with_template("subdividing {bar:40} {pos}/{len} {elapsed}")
-        {
-            b.set_style(style);
-        }
-        b
-    } else {
-        indicatif::ProgressBar::hidden()
-    };
+    let b = bar(
+        large && steps > 0,
+        steps,
+        "subdividing {bar:40} {pos}/{len} {elapsed}",
+    );
     // krpa-subdiv's parallel parts (child topology and interpolation) run on a local
     // pool of `--threads` workers, by default one per available core.
     let threads = a.threads.map_or_else(
@@ -98,9 +134,39 @@ pub fn subdivide(a: &SubdivideArgs) -> Result<(), CliError> {
         .num_threads(threads)
         .build()
         .map_err(|e| CliError::Internal(format!("cannot start {threads} worker threads: {e}")))?;
-    let result = pool.install(|| engine::subdivide(&data, &name, &job, || bar.inc(1)));
-    bar.finish_and_clear();
-    finish(a, result?, read_ns, out_format, threads)
+    let setup_ns = nanos(t);
+    let result = pool.install(|| engine::subdivide(&data, &name, &job, || b.inc(1)));
+    b.finish_and_clear();
+    let mut r = result?;
+    // Starting the workers counts as building.
+    r.times.build = r.times.build.saturating_add(setup_ns);
+    finish(a, r, read_ns, out_format, threads, large, start)
+}
+
+/// Writes `data` to `path` (OBJ numbers at `precision`).
+fn write_with(
+    path: &Path,
+    data: &ObjData,
+    precision: krpa_mesh::Precision,
+) -> Result<(), CliError> {
+    if precision == krpa_mesh::Precision::Shortest || Format::of(path)? != Format::Obj {
+        return write_mesh(path, data);
+    }
+    let result = if crate::meshio::is_stdio(path) {
+        // StdoutSink never fails; its error is reported by `main`.
+        let mut out = std::io::BufWriter::new(crate::StdoutSink);
+        let r = krpa_mesh::obj::write_obj_with(&mut out, data, precision);
+        let _ = std::io::Write::flush(&mut out);
+        r
+    } else {
+        krpa_mesh::obj::write_obj_file_with(path, data, precision)
+    };
+    result.map_err(|e| match e {
+        e @ (krpa_mesh::MeshError::Io { .. } | krpa_mesh::MeshError::Unwritable { .. }) => {
+            CliError::BadInput(format!("cannot write {e}"))
+        }
+        e => CliError::Internal(format!("cannot encode {}: {e}", path.display())),
+    })
 }
 
 /// Writes the result of `krpa subdivide` and its stats line.
@@ -110,31 +176,48 @@ fn finish(
     read_ns: u64,
     out_format: Format,
     threads: usize,
+    large: bool,
+    start: Instant,
 ) -> Result<(), CliError> {
     let t = Instant::now();
+    let b = bar(large, 0, "{spinner} writing {msg} {elapsed}");
+    b.set_message(a.output.display().to_string());
     if out_format != Format::Obj && !r.data.tags.holes.is_empty() {
         drop_holes(&mut r.data);
     }
-    write_mesh(&a.output, &r.data)?;
+    let written = write_with(&a.output, &r.data, a.precision);
+    b.finish_and_clear();
+    written?;
     let write_ns = nanos(t);
     if a.stats {
+        let tm = r.times;
+        let total = nanos(start);
         let counts = |c: engine::Counts| serde_json::json!({"vertices": c.vertices, "edges": c.edges, "faces": c.faces});
+        let precision = match a.precision {
+            krpa_mesh::Precision::F32 => "f32",
+            _ => "shortest",
+        };
         let line = serde_json::json!({
             "scheme": a.scheme.name(),
             "levels": a.levels,
             "limit": a.limit,
             "threads": threads,
+            "memory_budget": a.memory_budget,
+            "precision": precision,
             "input": counts(r.input),
             "output": counts(r.output),
             "ns": {
                 "read": read_ns,
-                "build": r.times.build,
-                "refine": r.times.refine,
-                "interpolate": r.times.interpolate,
-                "limit": r.times.limit,
+                "build": tm.build,
+                "refine": tm.refine,
+                "interpolate": tm.interpolate,
+                "limit": tm.limit,
+                "assemble": tm.assemble,
                 "write": write_ns,
+                "total": total,
             },
         });
+        crate::flush_warnings();
         eprintln!("{line}");
     }
     Ok(())
@@ -244,12 +327,16 @@ pub fn render(a: &RenderArgs) -> Result<(), CliError> {
             own,
             levels,
             krpa_subdiv::DEFAULT_MEMORY_BUDGET,
+            false,
         )?
         .data;
     } else if let (Some(s), Some(levels)) = (a.scheme, a.levels) {
         let scheme = engine::kind(s)?;
         let options = engine::options(&data.tags, None, None);
-        let job = engine::Job::new(scheme, options, levels);
+        let job = engine::Job {
+            count_edges: false,
+            ..engine::Job::new(scheme, options, levels)
+        };
         let name = a.input.display().to_string();
         data = engine::subdivide(&data, &name, &job, || {})?.data;
     }

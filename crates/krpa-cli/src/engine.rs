@@ -95,6 +95,9 @@ pub struct Timings {
     pub interpolate: u64,
     /// Limit positions (0 without `limit`).
     pub limit: u64,
+    /// Assembling the output mesh from the last level (its faces, and its tags when the
+    /// base level has any creases or corners to carry on).
+    pub assemble: u64,
 }
 
 /// What [`subdivide`] does.
@@ -110,6 +113,9 @@ pub struct Job {
     pub limit: bool,
     /// Bytes the whole run may use (topology of every level, positions, output text).
     pub budget: usize,
+    /// Count the edges of the last level (builds its full topology; otherwise
+    /// [`Subdivided::output`]'s `edges` is 0 unless the tags needed that topology anyway).
+    pub count_edges: bool,
 }
 
 impl Job {
@@ -121,6 +127,7 @@ impl Job {
             levels,
             limit: false,
             budget: DEFAULT_MEMORY_BUDGET,
+            count_edges: true,
         }
     }
 }
@@ -139,6 +146,58 @@ pub struct Subdivided {
 
 fn nanos(t: Instant) -> u64 {
     u64::try_from(t.elapsed().as_nanos()).unwrap_or(u64::MAX)
+}
+
+/// Parses a memory budget: a positive whole number of bytes, optionally followed by `K`,
+/// `M`, `G` or `T` (powers of 1024, either case, with an optional `B` or `iB`): `512M`,
+/// `4G`, `1500000`. The product is checked, so `99999999999T` is an error, not a wrap.
+///
+/// # Errors
+/// A message naming the problem (empty, not a number, unknown unit, zero, too large).
+pub fn parse_memory_budget(s: &str) -> Result<usize, String> {
+    let t = s.trim();
+    let digits = t.find(|c: char| !c.is_ascii_digit()).unwrap_or(t.len());
+    let (num, unit) = t.split_at(digits);
+    if num.is_empty() {
+        return Err(format!(
+            "'{s}' is not a size: expected bytes such as 1000000, 512M or 4G"
+        ));
+    }
+    let shift = match unit.to_ascii_lowercase().as_str() {
+        "" | "b" => 0,
+        "k" | "kb" | "kib" => 10,
+        "m" | "mb" | "mib" => 20,
+        "g" | "gb" | "gib" => 30,
+        "t" | "tb" | "tib" => 40,
+        _ => {
+            return Err(format!(
+                "unknown unit '{unit}' in '{s}': use K, M, G or T (powers of 1024)"
+            ));
+        }
+    };
+    let n: usize = num
+        .parse()
+        .map_err(|_| format!("'{s}' is too large for this machine"))?;
+    let bytes = n
+        .checked_mul(1usize << shift)
+        .ok_or_else(|| format!("'{s}' is too large for this machine"))?;
+    if bytes == 0 {
+        return Err("the memory budget must be at least one byte".to_string());
+    }
+    Ok(bytes)
+}
+
+/// Parses an OBJ number precision: `shortest` (bit-exact `f64`) or `f32` (the shortest
+/// decimal that reads back as the same `f32`).
+///
+/// # Errors
+/// A message listing the two values.
+pub fn parse_precision(s: &str) -> Result<krpa_mesh::Precision, String> {
+    match s {
+        "shortest" => Ok(krpa_mesh::Precision::Shortest),
+        "f32" => Ok(krpa_mesh::Precision::F32),
+        _ => Err(format!("'{s}' is not a precision: use shortest or f32")),
+    }
 }
 
 /// `bytes` for people: "3.2 GiB (3435973837 bytes)".
@@ -249,7 +308,7 @@ pub fn subdivide(
     // Tags that OpenSubdiv skips with a warning (a crease between vertices that share no
     // edge, a corner out of range) are skipped here too, and said on stderr.
     for w in r.warnings() {
-        eprintln!("krpa: warning: {name}: {w}");
+        crate::warn(format!("{name}: {w}"));
     }
     let base = Counts::of(r.level(0));
     if let Some((level, bytes)) =
@@ -291,27 +350,50 @@ pub fn subdivide(
     }
     let limit = if job.limit { nanos(t) } else { 0 };
 
-    let lv = r.level(last);
+    // The full topology of the last level (edges, sharpness) only when the output needs
+    // it: for its crease and corner tags (which only exist there if the base level has
+    // some: sharpness only decays, and non-manifold features are sharp from the base) or
+    // for counting its edges.
+    let t = Instant::now();
+    let base_tags = level_tags(r.level(0), job);
+    let needs_full =
+        job.count_edges || !base_tags.creases.is_empty() || !base_tags.corners.is_empty();
+    let (tags, output) = if needs_full {
+        let lv = r.level(last);
+        (level_tags(lv, job), Counts::of(lv))
+    } else {
+        let faces = r.faces(last);
+        let mut tags = base_tags;
+        tags.holes = (0..faces.len())
+            .filter(|&f| faces.is_hole(f))
+            .map(|f| f as u32)
+            .collect();
+        let counts = Counts {
+            vertices: r.num_vertices(last),
+            edges: 0,
+            faces: faces.len(),
+        };
+        (tags, counts)
+    };
+    let faces = r.faces(last);
     let out = ObjData {
         positions: pos,
-        face_sizes: (0..lv.num_faces())
-            .map(|f| lv.face_vertices(f).len() as u32)
-            .collect(),
-        face_vertices: (0..lv.num_faces())
-            .flat_map(|f| lv.face_vertices(f).iter().copied())
-            .collect(),
-        tags: level_tags(lv, job),
+        face_sizes: faces.iter().map(|f| f.len() as u32).collect(),
+        face_vertices: faces.vertices().to_vec(),
+        tags,
         ..Default::default()
     };
+    let assemble = nanos(t);
     Ok(Subdivided {
         data: out,
         input: base,
-        output: Counts::of(lv),
+        output,
         times: Timings {
             build,
             refine,
             interpolate,
             limit,
+            assemble,
         },
     })
 }
@@ -429,6 +511,30 @@ mod tests {
             s.data.tags.interpolate_boundary,
             Some(InterpolateBoundary::EdgeOnly)
         );
+    }
+
+    #[test]
+    fn memory_budgets_parse_with_units_and_checked_products() {
+        assert_eq!(parse_memory_budget("1500000"), Ok(1_500_000));
+        assert_eq!(parse_memory_budget("512M"), Ok(512 << 20));
+        assert_eq!(parse_memory_budget("4G"), Ok(4 << 30));
+        assert_eq!(parse_memory_budget("4gib"), Ok(4 << 30));
+        assert_eq!(parse_memory_budget("64k"), Ok(64 << 10));
+        for bad in [
+            "",
+            "M",
+            "4X",
+            "-1",
+            "1.5G",
+            "0",
+            "0G",
+            "99999999999999999999",
+            "99999999999T",
+        ] {
+            assert!(parse_memory_budget(bad).is_err(), "{bad}");
+        }
+        assert_eq!(parse_precision("f32"), Ok(krpa_mesh::Precision::F32));
+        assert!(parse_precision("f64").is_err());
     }
 
     #[test]

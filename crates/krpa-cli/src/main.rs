@@ -22,6 +22,23 @@
 use std::io::Write as _;
 use std::sync::Mutex;
 
+/// Warnings of the running command, printed by [`flush_warnings`]: after the work (so
+/// that they do not break a progress bar) and, when the run fails, after its error line.
+static WARNINGS: Mutex<Vec<String>> = Mutex::new(Vec::new());
+
+/// Keeps a warning for [`flush_warnings`] (printed as `krpa: warning: MSG`).
+pub fn warn(msg: String) {
+    WARNINGS.lock().unwrap_or_else(|e| e.into_inner()).push(msg);
+}
+
+/// Prints the warnings kept so far on stderr, in the order they were given.
+pub fn flush_warnings() {
+    let w = std::mem::take(&mut *WARNINGS.lock().unwrap_or_else(|e| e.into_inner()));
+    for m in w {
+        eprintln!("krpa: warning: {}", m.replace('\n', " "));
+    }
+}
+
 /// The first error writing to stdout; later output is dropped.
 static STDOUT_ERROR: Mutex<Option<std::io::Error>> = Mutex::new(None);
 
@@ -233,7 +250,7 @@ Boundary mode and crease method come from the file's tags (OBJ `t interpolatebou
 
 The output is the last level: its faces (hole faces stay, tagged `t hole`, as OpenSubdiv refines and tags them; OFF and PLY cannot tag them, so there they are left out), its creases and corners with their decayed sharpness, and the boundary, crease-method and triangle tags used, so that subdividing it again continues the same surface. Texture coordinates and normals are not refined and not written.
 
---threads sets the worker threads of catmull-clark, loop and bilinear refinement and interpolation (default: one per core; the other schemes run on one); the results do not depend on it. A run whose estimated memory (every level's topology, positions, output) passes 4 GiB stops before refining, with exit code 3 and the estimate. --stats prints one JSON line: scheme, levels, limit, threads, input and output {vertices, edges, faces} (base and last level), and ns {read, build, refine, interpolate, limit, write}. A progress bar is drawn on a terminal for large runs."
+--threads sets the worker threads of catmull-clark, loop and bilinear refinement and interpolation (default: one per core; the other schemes run on one); the results do not depend on it. A run whose estimated memory (every level's topology, positions, output) passes --memory-budget (default 4 GiB) stops before refining, with exit code 3 and the estimate; krpa-subdiv holds each level's topology to the same budget. --precision f32 writes OBJ numbers as the shortest decimals that read back as the same f32 (other formats ignore it, with a warning). --stats prints one JSON line: scheme, levels, limit, threads, memory_budget, precision, input and output {vertices, edges, faces} (base and last level), and ns {read, build, refine, interpolate, limit, assemble, write, total}, whose phases add up to total (the wall time of the command up to the stats line). Progress bars for refining, interpolating and writing are drawn on a terminal for large runs. Warnings are printed after the work; when the run fails, after its error line."
     )]
     Subdivide {
         /// The scheme.
@@ -257,6 +274,14 @@ The output is the last level: its faces (hole faces stay, tagged `t hole`, as Op
         /// Print one JSON line of counts and phase times (nanoseconds) to stderr.
         #[arg(long)]
         stats: bool,
+        /// Memory the run may use: bytes, or a number with K, M, G or T (powers of 1024),
+        /// e.g. 512M or 4G (default 4G).
+        #[arg(long, value_name = "SIZE", value_parser = engine::parse_memory_budget)]
+        memory_budget: Option<usize>,
+        /// Numbers in OBJ output: shortest (reads back as the same f64) or f32 (the shortest
+        /// that reads back as the same f32, about half the bytes).
+        #[arg(long, value_name = "shortest|f32", default_value = "shortest", value_parser = engine::parse_precision)]
+        precision: krpa_mesh::Precision,
         /// Input mesh (.obj, .off or .ply).
         input: PathBuf,
         /// Output mesh (.obj, .off or .ply).
@@ -343,6 +368,8 @@ fn run(cli: Cli) -> Result<(), CliError> {
             limit,
             threads,
             stats,
+            memory_budget,
+            precision,
             input,
             output,
         } => commands::subdivide(&commands::SubdivideArgs {
@@ -353,6 +380,8 @@ fn run(cli: Cli) -> Result<(), CliError> {
             limit,
             threads,
             stats,
+            memory_budget: memory_budget.unwrap_or(krpa_subdiv::DEFAULT_MEMORY_BUDGET),
+            precision,
             input,
             output,
         }),
@@ -413,6 +442,9 @@ fn main() -> ExitCode {
         eprintln!("krpa: internal error: {}{at}", msg.replace('\n', " "));
     }));
     let result = std::panic::catch_unwind(|| run(cli));
+    if !matches!(result, Ok(Err(_))) {
+        flush_warnings();
+    }
     let flushed = std::io::stdout().flush();
     let stdout_error = STDOUT_ERROR
         .lock()
@@ -430,7 +462,9 @@ fn main() -> ExitCode {
             }
         },
         Ok(Err(e)) => {
+            // The error that ends the run first, then what was said along the way.
             eprintln!("krpa: {}", e.message().replace('\n', " "));
+            flush_warnings();
             ExitCode::from(e.code())
         }
         Err(_) => ExitCode::from(4),

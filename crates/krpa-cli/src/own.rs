@@ -38,8 +38,12 @@ pub fn own(scheme: Scheme) -> Option<Own> {
     }
 }
 
-type Run =
-    fn(&TopologyDescriptor<'_>, &[[f64; 3]], usize) -> Result<Vec<PolyMesh<[f64; 3]>>, SchemeError>;
+type Run = fn(
+    &TopologyDescriptor<'_>,
+    &[[f64; 3]],
+    usize,
+    usize,
+) -> Result<Vec<PolyMesh<[f64; 3]>>, SchemeError>;
 
 impl Own {
     /// Whether `--limit` is built: the interpolating schemes (butterfly, Kobbelt), whose
@@ -50,11 +54,11 @@ impl Own {
 
     fn run(self) -> Run {
         match self {
-            Own::Sqrt3 => krpa_subdiv::sqrt3,
-            Own::DooSabin => krpa_subdiv::doo_sabin,
-            Own::Butterfly => krpa_subdiv::butterfly,
-            Own::MidEdge => krpa_subdiv::mid_edge,
-            Own::Kobbelt => krpa_subdiv::kobbelt,
+            Own::Sqrt3 => krpa_subdiv::sqrt3_with_budget,
+            Own::DooSabin => krpa_subdiv::doo_sabin_with_budget,
+            Own::Butterfly => krpa_subdiv::butterfly_with_budget,
+            Own::MidEdge => krpa_subdiv::mid_edge_with_budget,
+            Own::Kobbelt => krpa_subdiv::kobbelt_with_budget,
         }
     }
     /// Corners of the next level per corner, at most (sqrt(3): three triangles per
@@ -88,6 +92,10 @@ fn over_budget(corners: usize, growth: u128, levels: u32, budget: usize) -> Opti
         }
     }
     None
+}
+
+fn nanos(t: Instant) -> u64 {
+    u64::try_from(t.elapsed().as_nanos()).unwrap_or(u64::MAX)
 }
 
 fn counts(face_sizes: &[u32], face_vertices: &[u32], vertices: usize) -> Counts {
@@ -126,7 +134,8 @@ fn scheme_error(name: &str, scheme: Scheme, e: SchemeError) -> CliError {
 /// Refines `data` (named `name`) `levels` times with `scheme`. Creases and corners in the
 /// file's tags are ignored with a warning on stderr (these schemes have none); hole tags
 /// are bad input, since refining the hole faces would change the surface. The result has no
-/// tags. Timings: everything is in `refine` (topology and positions are built together).
+/// tags. Timings: validation in `build`, the levels in `refine` (topology and positions are
+/// built together), the output counts in `assemble`.
 ///
 /// # Errors
 /// Bad input (exit 3) for a mesh the scheme rejects (non-triangles for sqrt3 and butterfly,
@@ -140,7 +149,9 @@ pub fn subdivide(
     own: Own,
     levels: u32,
     budget: usize,
+    count_edges: bool,
 ) -> Result<Subdivided, CliError> {
+    let t = Instant::now();
     let tags = &data.tags;
     if !tags.holes.is_empty() {
         return Err(CliError::BadInput(format!(
@@ -149,10 +160,10 @@ pub fn subdivide(
         )));
     }
     if !tags.creases.is_empty() || !tags.corners.is_empty() {
-        eprintln!(
-            "krpa: warning: {name}: the {} scheme has no creases or corners; the file's crease and corner tags are ignored",
+        crate::warn(format!(
+            "{name}: the {} scheme has no creases or corners; the file's crease and corner tags are ignored",
             scheme.name()
-        );
+        ));
     }
     if let Some((level, bytes)) =
         over_budget(data.face_vertices.len(), own.growth(), levels, budget)
@@ -164,13 +175,27 @@ pub fn subdivide(
         )));
     }
     let input = counts(&data.face_sizes, &data.face_vertices, data.positions.len());
+    let build = nanos(t);
     let t = Instant::now();
     let d = TopologyDescriptor::new(data.positions.len(), &data.face_sizes, &data.face_vertices);
-    let mut all = own.run()(&d, &data.positions, levels as usize)
+    // The library holds each level to the same budget (its topology estimate).
+    let mut all = own.run()(&d, &data.positions, levels as usize, budget)
         .map_err(|e| scheme_error(name, scheme, e))?;
-    let refine = u64::try_from(t.elapsed().as_nanos()).unwrap_or(u64::MAX);
+    let refine = nanos(t);
+    let t = Instant::now();
     let last = all.pop().unwrap_or_default();
-    let output = counts(&last.face_sizes, &last.face_vertices, last.points.len());
+    drop(all);
+    // Counting the edges takes a hash set of the last level: only for `--stats`.
+    let output = if count_edges {
+        counts(&last.face_sizes, &last.face_vertices, last.points.len())
+    } else {
+        Counts {
+            vertices: last.points.len(),
+            edges: 0,
+            faces: last.face_sizes.len(),
+        }
+    };
+    let assemble = nanos(t);
     Ok(Subdivided {
         data: ObjData {
             positions: last.points,
@@ -181,7 +206,9 @@ pub fn subdivide(
         input,
         output,
         times: Timings {
+            build,
             refine,
+            assemble,
             ..Default::default()
         },
     })
@@ -216,7 +243,7 @@ pub fn limit(r: &mut Subdivided, name: &str, scheme: Scheme, own: Own) -> Result
             )));
         }
     }
-    r.times.limit = u64::try_from(t.elapsed().as_nanos()).unwrap_or(u64::MAX);
+    r.times.limit = nanos(t);
     Ok(())
 }
 
@@ -253,7 +280,7 @@ mod tests {
             (Scheme::MidEdge, 8),
         ] {
             let own = own(s).unwrap();
-            let r = subdivide(&data, "t", s, own, 1, usize::MAX).unwrap();
+            let r = subdivide(&data, "t", s, own, 1, usize::MAX, true).unwrap();
             assert_eq!(r.output.faces, faces, "{s:?}");
             assert_eq!(r.input.edges, 6);
         }

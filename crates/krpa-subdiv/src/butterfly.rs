@@ -56,7 +56,42 @@ pub fn butterfly<P: Primvar>(
     points: &[P],
     levels: usize,
 ) -> Result<Vec<PolyMesh<P>>, SchemeError> {
-    refine_levels("butterfly", Some(3), false, base_mesh, points, levels, step)
+    butterfly_with_budget(base_mesh, points, levels, crate::DEFAULT_MEMORY_BUDGET)
+}
+
+/// [`butterfly`] with a memory budget of `budget` bytes of topology per level instead of
+/// [`DEFAULT_MEMORY_BUDGET`](crate::DEFAULT_MEMORY_BUDGET) (the estimate
+/// [`Refiner::set_memory_budget`](crate::Refiner::set_memory_budget) compares).
+///
+/// # Errors
+/// As [`butterfly`]; [`SubdivError::MemoryBudget`](crate::SubdivError::MemoryBudget) when a
+/// level's topology is estimated above `budget`, before it is allocated.
+///
+/// ```
+/// use krpa_subdiv::{SubdivError, TopologyDescriptor, butterfly_with_budget};
+/// let p: [[f64; 3]; 4] = [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]];
+/// let fv = [0, 1, 2, 0, 3, 1, 0, 2, 3, 1, 3, 2];
+/// let d = TopologyDescriptor::new(4, &[3; 4], &fv);
+/// assert_eq!(butterfly_with_budget(&d, &p, 2, usize::MAX).unwrap().len(), 3);
+/// let e = butterfly_with_budget(&d, &p, 8, 10_000).unwrap_err();
+/// assert!(matches!(e, SubdivError::MemoryBudget { budget: 10_000, .. }));
+/// ```
+pub fn butterfly_with_budget<P: Primvar>(
+    base_mesh: &TopologyDescriptor<'_>,
+    points: &[P],
+    levels: usize,
+    budget: usize,
+) -> Result<Vec<PolyMesh<P>>, SchemeError> {
+    refine_levels(
+        "butterfly",
+        Some(3),
+        false,
+        base_mesh,
+        points,
+        levels,
+        budget,
+        step,
+    )
 }
 
 fn step<P: Primvar>(

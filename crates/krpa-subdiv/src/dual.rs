@@ -46,6 +46,32 @@ pub fn doo_sabin<P: Primvar>(
     points: &[P],
     levels: usize,
 ) -> Result<Vec<PolyMesh<P>>, SchemeError> {
+    doo_sabin_with_budget(base_mesh, points, levels, crate::DEFAULT_MEMORY_BUDGET)
+}
+
+/// [`doo_sabin`] with a memory budget of `budget` bytes of topology per level instead of
+/// [`DEFAULT_MEMORY_BUDGET`](crate::DEFAULT_MEMORY_BUDGET) (the estimate
+/// [`Refiner::set_memory_budget`](crate::Refiner::set_memory_budget) compares).
+///
+/// # Errors
+/// As [`doo_sabin`]; [`SubdivError::MemoryBudget`](crate::SubdivError::MemoryBudget) when a
+/// level's topology is estimated above `budget`, before it is allocated.
+///
+/// ```
+/// use krpa_subdiv::{SubdivError, TopologyDescriptor, doo_sabin_with_budget};
+/// let p: [[f64; 3]; 4] = [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]];
+/// let fv = [0, 1, 2, 0, 3, 1, 0, 2, 3, 1, 3, 2];
+/// let d = TopologyDescriptor::new(4, &[3; 4], &fv);
+/// assert_eq!(doo_sabin_with_budget(&d, &p, 2, usize::MAX).unwrap().len(), 3);
+/// let e = doo_sabin_with_budget(&d, &p, 8, 10_000).unwrap_err();
+/// assert!(matches!(e, SubdivError::MemoryBudget { budget: 10_000, .. }));
+/// ```
+pub fn doo_sabin_with_budget<P: Primvar>(
+    base_mesh: &TopologyDescriptor<'_>,
+    points: &[P],
+    levels: usize,
+    budget: usize,
+) -> Result<Vec<PolyMesh<P>>, SchemeError> {
     refine_levels(
         "Doo-Sabin",
         None,
@@ -53,6 +79,7 @@ pub fn doo_sabin<P: Primvar>(
         base_mesh,
         points,
         levels,
+        budget,
         |a, p, l| doo_sabin_step("Doo-Sabin", a, p, l),
     )
 }
@@ -89,6 +116,32 @@ pub fn mid_edge<P: Primvar>(
     points: &[P],
     levels: usize,
 ) -> Result<Vec<PolyMesh<P>>, SchemeError> {
+    mid_edge_with_budget(base_mesh, points, levels, crate::DEFAULT_MEMORY_BUDGET)
+}
+
+/// [`mid_edge`] with a memory budget of `budget` bytes of topology per level instead of
+/// [`DEFAULT_MEMORY_BUDGET`](crate::DEFAULT_MEMORY_BUDGET) (the estimate
+/// [`Refiner::set_memory_budget`](crate::Refiner::set_memory_budget) compares).
+///
+/// # Errors
+/// As [`mid_edge`]; [`SubdivError::MemoryBudget`](crate::SubdivError::MemoryBudget) when a
+/// level's topology is estimated above `budget`, before it is allocated.
+///
+/// ```
+/// use krpa_subdiv::{SubdivError, TopologyDescriptor, mid_edge_with_budget};
+/// let p: [[f64; 3]; 4] = [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]];
+/// let fv = [0, 1, 2, 0, 3, 1, 0, 2, 3, 1, 3, 2];
+/// let d = TopologyDescriptor::new(4, &[3; 4], &fv);
+/// assert_eq!(mid_edge_with_budget(&d, &p, 2, usize::MAX).unwrap().len(), 3);
+/// let e = mid_edge_with_budget(&d, &p, 8, 10_000).unwrap_err();
+/// assert!(matches!(e, SubdivError::MemoryBudget { budget: 10_000, .. }));
+/// ```
+pub fn mid_edge_with_budget<P: Primvar>(
+    base_mesh: &TopologyDescriptor<'_>,
+    points: &[P],
+    levels: usize,
+    budget: usize,
+) -> Result<Vec<PolyMesh<P>>, SchemeError> {
     refine_levels(
         "mid-edge",
         None,
@@ -96,6 +149,7 @@ pub fn mid_edge<P: Primvar>(
         base_mesh,
         points,
         levels,
+        budget,
         |a, p, l| mid_edge_step("mid-edge", a, p, l),
     )
 }

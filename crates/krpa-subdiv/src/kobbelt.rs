@@ -59,7 +59,43 @@ pub fn kobbelt<P: Primvar>(
     points: &[P],
     levels: usize,
 ) -> Result<Vec<PolyMesh<P>>, SchemeError> {
-    refine_levels("Kobbelt", Some(4), false, base_mesh, points, levels, step)
+    kobbelt_with_budget(base_mesh, points, levels, crate::DEFAULT_MEMORY_BUDGET)
+}
+
+/// [`kobbelt`] with a memory budget of `budget` bytes of topology per level instead of
+/// [`DEFAULT_MEMORY_BUDGET`](crate::DEFAULT_MEMORY_BUDGET) (the estimate
+/// [`Refiner::set_memory_budget`](crate::Refiner::set_memory_budget) compares).
+///
+/// # Errors
+/// As [`kobbelt`]; [`SubdivError::MemoryBudget`](crate::SubdivError::MemoryBudget) when a
+/// level's topology is estimated above `budget`, before it is allocated.
+///
+/// ```
+/// use krpa_subdiv::{SubdivError, TopologyDescriptor, kobbelt_with_budget};
+/// // A 3 x 3 grid of quads.
+/// let p: Vec<[f64; 3]> = (0..16).map(|i| [f64::from(i % 4), f64::from(i / 4), 0.0]).collect();
+/// let fv: Vec<u32> = (0..9u32).flat_map(|f| { let v = f / 3 * 4 + f % 3; [v, v + 1, v + 5, v + 4] }).collect();
+/// let d = TopologyDescriptor::new(16, &[4; 9], &fv);
+/// assert_eq!(kobbelt_with_budget(&d, &p, 2, usize::MAX).unwrap().len(), 3);
+/// let e = kobbelt_with_budget(&d, &p, 8, 10_000).unwrap_err();
+/// assert!(matches!(e, SubdivError::MemoryBudget { budget: 10_000, .. }));
+/// ```
+pub fn kobbelt_with_budget<P: Primvar>(
+    base_mesh: &TopologyDescriptor<'_>,
+    points: &[P],
+    levels: usize,
+    budget: usize,
+) -> Result<Vec<PolyMesh<P>>, SchemeError> {
+    refine_levels(
+        "Kobbelt",
+        Some(4),
+        false,
+        base_mesh,
+        points,
+        levels,
+        budget,
+        step,
+    )
 }
 
 /// The vertices around `v` counter-clockwise (the boundary ones first and last).

@@ -69,16 +69,16 @@ mod stencil;
 mod surface;
 mod warning;
 
-pub use butterfly::butterfly;
+pub use butterfly::{butterfly, butterfly_with_budget};
 pub use descriptor::TopologyDescriptor;
-pub use dual::{doo_sabin, mid_edge};
+pub use dual::{doo_sabin, doo_sabin_with_budget, mid_edge, mid_edge_with_budget};
 pub use eigen::{
     EigenAnalysis, EigenError, MAX_VALENCE, ReifTest, SubdivisionMatrix, VertexConfig,
     eigenvalue_table,
 };
 
 pub use error::SubdivError;
-pub use kobbelt::kobbelt;
+pub use kobbelt::{kobbelt, kobbelt_with_budget};
 pub use level::Level;
 #[cfg(feature = "mesh")]
 #[cfg_attr(docsrs, doc(cfg(feature = "mesh")))]
@@ -88,7 +88,7 @@ pub use primvar::{Primvar, PrimvarRefiner};
 pub use refine::{
     DEFAULT_MEMORY_BUDGET, Faces, LevelEstimate, Refinement, Refiner, VertexOrder, refine,
 };
-pub use sqrt3::{sqrt3, sqrt3_limit};
+pub use sqrt3::{sqrt3, sqrt3_limit, sqrt3_with_budget};
 pub use stencil::StencilTable;
 #[cfg(feature = "patch")]
 pub use surface::PatchExport;

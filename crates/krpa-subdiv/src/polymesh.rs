@@ -461,7 +461,9 @@ pub(crate) fn base<P: Clone>(d: &TopologyDescriptor<'_>, points: &[P]) -> PolyMe
 
 /// Every level of a scheme of its own split: the base, then `levels` results of
 /// `step(adjacency, points, level)`, the adjacency of each level validated as
-/// [`Adjacency::new`] validates it (`face_size`, `pinched`) before the step from it.
+/// [`Adjacency::new`] validates it (`face_size`, `pinched`) before the step from it, each
+/// step held to `budget` bytes of topology.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn refine_levels<P: crate::Primvar>(
     scheme: &'static str,
     face_size: Option<usize>,
@@ -469,9 +471,11 @@ pub(crate) fn refine_levels<P: crate::Primvar>(
     base_mesh: &TopologyDescriptor<'_>,
     points: &[P],
     levels: usize,
+    budget: usize,
     mut step: impl FnMut(&Adjacency, &[P], usize) -> Result<PolyMesh<P>, SchemeError>,
 ) -> Result<Vec<PolyMesh<P>>, SchemeError> {
     let mut adj = Adjacency::new(scheme, base_mesh, points.len(), face_size, pinched)?;
+    adj.budget = budget;
     let per_level = core::mem::size_of::<PolyMesh<P>>();
     if let Some(estimated) = levels_over_budget(levels, per_level, adj.budget) {
         return Err(SchemeError::MemoryBudget {
@@ -499,6 +503,7 @@ pub(crate) fn refine_levels<P: crate::Primvar>(
                 face_size,
                 pinched,
             )?;
+            adj.budget = budget;
         }
         out.push(next);
     }

@@ -48,6 +48,32 @@ pub fn sqrt3<P: Primvar>(
     points: &[P],
     levels: usize,
 ) -> Result<Vec<PolyMesh<P>>, SchemeError> {
+    sqrt3_with_budget(base_mesh, points, levels, crate::DEFAULT_MEMORY_BUDGET)
+}
+
+/// [`sqrt3`] with a memory budget of `budget` bytes of topology per level instead of
+/// [`DEFAULT_MEMORY_BUDGET`](crate::DEFAULT_MEMORY_BUDGET) (the estimate
+/// [`Refiner::set_memory_budget`](crate::Refiner::set_memory_budget) compares).
+///
+/// # Errors
+/// As [`sqrt3`]; [`SubdivError::MemoryBudget`](crate::SubdivError::MemoryBudget) when a
+/// level's topology is estimated above `budget`, before it is allocated.
+///
+/// ```
+/// use krpa_subdiv::{SubdivError, TopologyDescriptor, sqrt3_with_budget};
+/// let p: [[f64; 3]; 4] = [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]];
+/// let fv = [0, 1, 2, 0, 3, 1, 0, 2, 3, 1, 3, 2];
+/// let d = TopologyDescriptor::new(4, &[3; 4], &fv);
+/// assert_eq!(sqrt3_with_budget(&d, &p, 2, usize::MAX).unwrap().len(), 3);
+/// let e = sqrt3_with_budget(&d, &p, 8, 10_000).unwrap_err();
+/// assert!(matches!(e, SubdivError::MemoryBudget { budget: 10_000, .. }));
+/// ```
+pub fn sqrt3_with_budget<P: Primvar>(
+    base_mesh: &TopologyDescriptor<'_>,
+    points: &[P],
+    levels: usize,
+    budget: usize,
+) -> Result<Vec<PolyMesh<P>>, SchemeError> {
     // Level `l` is made by step `l`: the even steps trisect the boundary.
     refine_levels(
         "sqrt3",
@@ -56,6 +82,7 @@ pub fn sqrt3<P: Primvar>(
         base_mesh,
         points,
         levels,
+        budget,
         |adj, p, l| step(adj, p, l % 2 == 0, l),
     )
 }

@@ -397,6 +397,7 @@ fn refined_own(d: &ObjData, scheme: crate::Scheme, levels: u32) -> Result<ObjDat
         own,
         levels,
         krpa_subdiv::DEFAULT_MEMORY_BUDGET,
+        false,
     )
     .map(|s| s.data)
     .map_err(|e| match e {
