@@ -383,6 +383,8 @@ pub fn subdivide(
         tags,
         ..Default::default()
     };
+    // Freeing every level is part of the run: timed here, not after the phases.
+    drop(r);
     let assemble = nanos(t);
     Ok(Subdivided {
         data: out,

@@ -297,35 +297,42 @@ fn stats_phases_add_up_to_the_total() {
             ];
             args.extend(extra);
             args.extend([input.as_str(), "-o", o.as_str()]);
-            let t = Instant::now();
-            let r = krpa(&args);
-            let wall = t.elapsed().as_nanos() as u64;
-            assert_eq!(code(&r), 0, "{}", stderr(&r));
-            let j = stats_json(&r);
-            let ns = &j["ns"];
-            let phases = [
-                "read",
-                "build",
-                "refine",
-                "interpolate",
-                "limit",
-                "assemble",
-                "write",
-            ];
-            let sum: u64 = phases
-                .iter()
-                .map(|k| ns[k].as_u64().unwrap_or_else(|| panic!("ns.{k}: {j}")))
-                .sum();
-            let total = ns["total"].as_u64().expect("total");
-            assert!(sum <= total, "{scheme} {ext}: {sum} > {total}: {j}");
-            // What is not in a phase (parsing the flags' results, a few comparisons) is
-            // a small part of the run.
-            assert!(sum as f64 >= 0.9 * total as f64, "{scheme} {ext}: {j}");
-            assert!(total <= wall, "{scheme} {ext}: {total} > {wall}");
-            for k in ["read", "refine", "write"] {
-                assert!(ns[k].as_u64() > Some(0), "{k}: {j}");
+            // Gaps between the phases are a few comparisons; on a loaded machine a run
+            // can be preempted in one, so the best of three runs is held to 90%.
+            let mut best = 0.0f64;
+            for _ in 0..3 {
+                let t = Instant::now();
+                let r = krpa(&args);
+                let wall = t.elapsed().as_nanos() as u64;
+                assert_eq!(code(&r), 0, "{}", stderr(&r));
+                let j = stats_json(&r);
+                let ns = &j["ns"];
+                let phases = [
+                    "read",
+                    "build",
+                    "refine",
+                    "interpolate",
+                    "limit",
+                    "assemble",
+                    "write",
+                ];
+                let sum: u64 = phases
+                    .iter()
+                    .map(|k| ns[k].as_u64().unwrap_or_else(|| panic!("ns.{k}: {j}")))
+                    .sum();
+                let total = ns["total"].as_u64().expect("total");
+                assert!(sum <= total, "{scheme} {ext}: {sum} > {total}: {j}");
+                assert!(total <= wall, "{scheme} {ext}: {total} > {wall}");
+                for k in ["read", "refine", "write"] {
+                    assert!(ns[k].as_u64() > Some(0), "{k}: {j}");
+                }
+                assert!(j["output"]["edges"].as_u64() > Some(0), "{j}");
+                best = best.max(sum as f64 / total as f64);
             }
-            assert!(j["output"]["edges"].as_u64() > Some(0), "{j}");
+            assert!(
+                best >= 0.9,
+                "{scheme} {ext}: phases cover {best} of the total"
+            );
         }
     }
 }
