@@ -8,14 +8,11 @@
 use std::time::Instant;
 
 use krpa_mesh::obj::ObjData;
-use krpa_mesh::tags::{
-    CreaseMethod, EdgeCrease, InterpolateBoundary, SubdivTags, TriangleSubdivision as TagTriangles,
-};
-use krpa_scheme::{
-    BoundaryInterpolation, CreasingMethod, Options, SchemeKind, Split, TriangleSubdivision,
-};
+use krpa_mesh::tags::{EdgeCrease, SubdivTags};
+use krpa_scheme::{BoundaryInterpolation, CreasingMethod, Options, SchemeKind};
 use krpa_subdiv::{
-    DEFAULT_MEMORY_BUDGET, Level, PrimvarRefiner, Refiner, SubdivError, TopologyDescriptor,
+    DEFAULT_MEMORY_BUDGET, Level, LevelEstimate, PrimvarRefiner, Refiner, SubdivError,
+    TopologyDescriptor,
 };
 
 use crate::{Boundary, CliError, Creasing, Scheme};
@@ -48,33 +45,22 @@ pub fn options(
     boundary: Option<Boundary>,
     creasing: Option<Creasing>,
 ) -> Options {
-    let boundary = match boundary {
-        Some(Boundary::None) => BoundaryInterpolation::None,
-        Some(Boundary::EdgeOnly) => BoundaryInterpolation::EdgeOnly,
-        Some(Boundary::EdgeAndCorner) => BoundaryInterpolation::EdgeAndCorner,
-        None => match tags.interpolate_boundary {
-            Some(InterpolateBoundary::None) => BoundaryInterpolation::None,
-            Some(InterpolateBoundary::EdgeAndCorner) => BoundaryInterpolation::EdgeAndCorner,
-            Some(InterpolateBoundary::EdgeOnly) | None => BoundaryInterpolation::EdgeOnly,
-        },
-    };
-    let creasing = match creasing {
-        Some(Creasing::Uniform) => CreasingMethod::Uniform,
-        Some(Creasing::Chaikin) => CreasingMethod::Chaikin,
-        None => match tags.crease_method {
-            Some(CreaseMethod::Chaikin) => CreasingMethod::Chaikin,
-            Some(CreaseMethod::Uniform) | None => CreasingMethod::Uniform,
-        },
-    };
-    let triangle_subdivision = match tags.smooth_triangles {
-        Some(TagTriangles::Smooth) => TriangleSubdivision::Smooth,
-        Some(TagTriangles::Catmark) | None => TriangleSubdivision::Catmark,
-    };
-    Options {
-        boundary,
-        creasing,
-        triangle_subdivision,
+    // The file's tags through the library's one conversion; the flags over them.
+    let mut o = krpa_subdiv::options_from_tags(tags);
+    if let Some(b) = boundary {
+        o.boundary = match b {
+            Boundary::None => BoundaryInterpolation::None,
+            Boundary::EdgeOnly => BoundaryInterpolation::EdgeOnly,
+            Boundary::EdgeAndCorner => BoundaryInterpolation::EdgeAndCorner,
+        };
     }
+    if let Some(c) = creasing {
+        o.creasing = match c {
+            Creasing::Uniform => CreasingMethod::Uniform,
+            Creasing::Chaikin => CreasingMethod::Chaikin,
+        };
+    }
+    o
 }
 
 /// Vertex, edge and face counts of a level.
@@ -109,6 +95,9 @@ pub struct Timings {
     pub interpolate: u64,
     /// Limit positions (0 without `limit`).
     pub limit: u64,
+    /// Assembling the output mesh from the last level (its faces, and its tags when the
+    /// base level has any creases or corners to carry on).
+    pub assemble: u64,
 }
 
 /// What [`subdivide`] does.
@@ -124,6 +113,9 @@ pub struct Job {
     pub limit: bool,
     /// Bytes the whole run may use (topology of every level, positions, output text).
     pub budget: usize,
+    /// Count the edges of the last level (builds its full topology; otherwise
+    /// [`Subdivided::output`]'s `edges` is 0 unless the tags needed that topology anyway).
+    pub count_edges: bool,
 }
 
 impl Job {
@@ -135,6 +127,7 @@ impl Job {
             levels,
             limit: false,
             budget: DEFAULT_MEMORY_BUDGET,
+            count_edges: true,
         }
     }
 }
@@ -155,6 +148,58 @@ fn nanos(t: Instant) -> u64 {
     u64::try_from(t.elapsed().as_nanos()).unwrap_or(u64::MAX)
 }
 
+/// Parses a memory budget: a positive whole number of bytes, optionally followed by `K`,
+/// `M`, `G` or `T` (powers of 1024, either case, with an optional `B` or `iB`): `512M`,
+/// `4G`, `1500000`. The product is checked, so `99999999999T` is an error, not a wrap.
+///
+/// # Errors
+/// A message naming the problem (empty, not a number, unknown unit, zero, too large).
+pub fn parse_memory_budget(s: &str) -> Result<usize, String> {
+    let t = s.trim();
+    let digits = t.find(|c: char| !c.is_ascii_digit()).unwrap_or(t.len());
+    let (num, unit) = t.split_at(digits);
+    if num.is_empty() {
+        return Err(format!(
+            "'{s}' is not a size: expected bytes such as 1000000, 512M or 4G"
+        ));
+    }
+    let shift = match unit.to_ascii_lowercase().as_str() {
+        "" | "b" => 0,
+        "k" | "kb" | "kib" => 10,
+        "m" | "mb" | "mib" => 20,
+        "g" | "gb" | "gib" => 30,
+        "t" | "tb" | "tib" => 40,
+        _ => {
+            return Err(format!(
+                "unknown unit '{unit}' in '{s}': use K, M, G or T (powers of 1024)"
+            ));
+        }
+    };
+    let n: usize = num
+        .parse()
+        .map_err(|_| format!("'{s}' is too large for this machine"))?;
+    let bytes = n
+        .checked_mul(1usize << shift)
+        .ok_or_else(|| format!("'{s}' is too large for this machine"))?;
+    if bytes == 0 {
+        return Err("the memory budget must be at least one byte".to_string());
+    }
+    Ok(bytes)
+}
+
+/// Parses an OBJ number precision: `shortest` (bit-exact `f64`) or `f32` (the shortest
+/// decimal that reads back as the same `f32`).
+///
+/// # Errors
+/// A message listing the two values.
+pub fn parse_precision(s: &str) -> Result<krpa_mesh::Precision, String> {
+    match s {
+        "shortest" => Ok(krpa_mesh::Precision::Shortest),
+        "f32" => Ok(krpa_mesh::Precision::F32),
+        _ => Err(format!("'{s}' is not a precision: use shortest or f32")),
+    }
+}
+
 /// `bytes` for people: "3.2 GiB (3435973837 bytes)".
 pub fn human_bytes(bytes: u128) -> String {
     const UNITS: [&str; 5] = ["bytes", "KiB", "MiB", "GiB", "TiB"];
@@ -171,34 +216,25 @@ pub fn human_bytes(bytes: u128) -> String {
     }
 }
 
-/// The estimated peak memory of refining `base` to `levels` with `split`: the topology of
-/// every level (with krpa-subdiv's own estimate per level: 24 bytes a corner, 25 an edge,
-/// 15 a vertex, 5 a face), two position buffers of the last levels, a limit buffer and
-/// the output text (about 64 bytes a vertex and 8 a corner). Counts are exact (the same
-/// index arithmetic as the refiner's); returns the first level whose running total passes
-/// `budget`, with that total.
-fn over_budget(
-    base: Counts,
-    corners: usize,
-    split: Split,
-    levels: u32,
-    budget: usize,
-) -> Option<(u32, u128)> {
-    let (mut v, mut e, mut f, mut c) = (
-        base.vertices as u128,
-        base.edges as u128,
-        base.faces as u128,
-        corners as u128,
-    );
-    let mut total: u128 = 24 * c + 25 * e + 15 * v + 5 * f + 24 * v;
+/// The estimated peak memory of refining to `levels`, from the refiner's own prediction of
+/// every level (`est`, [`Refiner::estimate`]: exact counts and its topology bytes per
+/// level): the topology of every level, two position buffers of the last levels, a limit
+/// buffer and the output text (about 64 bytes a vertex and 8 a corner). Returns the first
+/// level whose running total passes `budget`, with that total.
+fn over_budget(est: &[LevelEstimate], levels: u32, budget: usize) -> Option<(u32, u128)> {
+    // `est` stops early when the levels stop growing: later levels are its last one.
+    let at = |l: usize| est.get(l).or(est.last()).copied().unwrap_or_default();
+    let base = at(0);
+    let mut total = base.bytes as u128 + 24 * base.vertices as u128;
     for l in 1..=levels {
-        let prev_v = v;
-        (v, e, f, c) = match split {
-            Split::ToQuads => (v + f + e, 2 * e + c, c, 4 * c),
-            Split::ToTriangles => (v + e, 2 * e + 3 * f, 4 * f, 12 * f),
-        };
-        total += 24 * c + 25 * e + 15 * v + 5 * f;
-        let peak = total + 24 * (v + prev_v) + 24 * v + 64 * v + 8 * c;
+        let (p, c) = (at(l as usize - 1), at(l as usize));
+        if l as usize >= est.len() && c.bytes == 0 {
+            // Nothing left to grow or to hold.
+            break;
+        }
+        let (v, pv, nc) = (c.vertices as u128, p.vertices as u128, c.corners as u128);
+        total += c.bytes as u128;
+        let peak = total + 24 * (v + pv) + 24 * v + 64 * v + 8 * nc;
         if peak > budget as u128 {
             return Some((l, peak));
         }
@@ -210,7 +246,7 @@ fn over_budget(
 /// guard) are bad input, buffer and level errors are bugs.
 pub fn subdiv_error(name: &str, e: SubdivError) -> CliError {
     match e {
-        SubdivError::NotTriangle { face, size } => CliError::BadInput(format!(
+        SubdivError::NotTriangle { face, size, .. } => CliError::BadInput(format!(
             "{name}: face {face} has {size} vertices but the Loop scheme needs triangles (triangulate the mesh first, or use catmull-clark)"
         )),
         SubdivError::MemoryBudget {
@@ -272,16 +308,12 @@ pub fn subdivide(
     // Tags that OpenSubdiv skips with a warning (a crease between vertices that share no
     // edge, a corner out of range) are skipped here too, and said on stderr.
     for w in r.warnings() {
-        eprintln!("krpa: warning: {name}: {w}");
+        crate::warn(format!("{name}: {w}"));
     }
     let base = Counts::of(r.level(0));
-    if let Some((level, bytes)) = over_budget(
-        base,
-        data.face_vertices.len(),
-        job.scheme.split(),
-        job.levels,
-        job.budget,
-    ) {
+    if let Some((level, bytes)) =
+        over_budget(&r.estimate(job.levels as usize), job.levels, job.budget)
+    {
         return Err(CliError::BadInput(format!(
             "{name}: refining to level {level} needs about {} of memory, over the budget of {}",
             human_bytes(bytes),
@@ -318,27 +350,52 @@ pub fn subdivide(
     }
     let limit = if job.limit { nanos(t) } else { 0 };
 
-    let lv = r.level(last);
+    // The full topology of the last level (edges, sharpness) only when the output needs
+    // it: for its crease and corner tags (which only exist there if the base level has
+    // some: sharpness only decays, and non-manifold features are sharp from the base) or
+    // for counting its edges.
+    let t = Instant::now();
+    let base_tags = level_tags(r.level(0), job);
+    let needs_full =
+        job.count_edges || !base_tags.creases.is_empty() || !base_tags.corners.is_empty();
+    let (tags, output) = if needs_full {
+        let lv = r.level(last);
+        (level_tags(lv, job), Counts::of(lv))
+    } else {
+        let faces = r.faces(last);
+        let mut tags = base_tags;
+        tags.holes = (0..faces.len())
+            .filter(|&f| faces.is_hole(f))
+            .map(|f| f as u32)
+            .collect();
+        let counts = Counts {
+            vertices: r.num_vertices(last),
+            edges: 0,
+            faces: faces.len(),
+        };
+        (tags, counts)
+    };
+    let faces = r.faces(last);
     let out = ObjData {
         positions: pos,
-        face_sizes: (0..lv.num_faces())
-            .map(|f| lv.face_vertices(f).len() as u32)
-            .collect(),
-        face_vertices: (0..lv.num_faces())
-            .flat_map(|f| lv.face_vertices(f).iter().copied())
-            .collect(),
-        tags: level_tags(lv, job),
+        face_sizes: faces.iter().map(|f| f.len() as u32).collect(),
+        face_vertices: faces.vertices().to_vec(),
+        tags,
         ..Default::default()
     };
+    // Freeing every level is part of the run: timed here, not after the phases.
+    drop(r);
+    let assemble = nanos(t);
     Ok(Subdivided {
         data: out,
         input: base,
-        output: Counts::of(lv),
+        output,
         times: Timings {
             build,
             refine,
             interpolate,
             limit,
+            assemble,
         },
     })
 }
@@ -367,46 +424,38 @@ fn level_tags(lv: &Level, job: &Job) -> SubdivTags {
         .filter(|&v| lv.vertex_sharpness(v) > 0.0 && !corner_implied(v))
         .map(|v| (v as u32, sharpness_f64(lv.vertex_sharpness(v))))
         .collect();
-    SubdivTags {
+    let mut tags = SubdivTags {
         creases,
         corners,
         holes: (0..lv.num_faces())
             .filter(|&f| lv.is_face_hole(f))
             .map(|f| f as u32)
             .collect(),
-        interpolate_boundary: Some(match o.boundary {
-            BoundaryInterpolation::None => InterpolateBoundary::None,
-            BoundaryInterpolation::EdgeOnly => InterpolateBoundary::EdgeOnly,
-            BoundaryInterpolation::EdgeAndCorner => InterpolateBoundary::EdgeAndCorner,
-        }),
-        crease_method: Some(match o.creasing {
-            CreasingMethod::Uniform => CreaseMethod::Uniform,
-            CreasingMethod::Chaikin => CreaseMethod::Chaikin,
-        }),
-        smooth_triangles: (job.scheme == SchemeKind::CatmullClark).then_some(
-            match o.triangle_subdivision {
-                TriangleSubdivision::Catmark => TagTriangles::Catmark,
-                TriangleSubdivision::Smooth => TagTriangles::Smooth,
-            },
-        ),
         ..Default::default()
+    };
+    krpa_subdiv::options_to_tags(&o, &mut tags);
+    // `smoothtriangles` only means something to Catmull-Clark.
+    if job.scheme != SchemeKind::CatmullClark {
+        tags.smooth_triangles = None;
     }
+    tags
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use krpa_mesh::tags::InterpolateBoundary;
 
     #[test]
     fn budget_projection_counts_like_the_refiner() {
         // A cube refined 10 times by Catmull-Clark: 6 * 4^10 faces.
-        let base = Counts {
-            vertices: 8,
-            edges: 12,
-            faces: 6,
-        };
-        assert_eq!(over_budget(base, 24, Split::ToQuads, 10, usize::MAX), None);
-        let (level, bytes) = over_budget(base, 24, Split::ToQuads, 10, 1 << 20).unwrap();
+        let cube = crate::gallery::cube_for_tests();
+        let d = TopologyDescriptor::new(8, &cube.face_sizes, &cube.face_vertices);
+        let r = Refiner::new(SchemeKind::CatmullClark, Options::default(), &d).unwrap();
+        let est = r.estimate(10);
+        assert_eq!(est[10].faces, 6 << 20);
+        assert_eq!(over_budget(&est, 10, usize::MAX), None);
+        let (level, bytes) = over_budget(&est, 10, 1 << 20).unwrap();
         assert!((4..=6).contains(&level), "{level}");
         assert!(bytes > 1 << 20);
         assert_eq!(human_bytes(512), "512 bytes");
@@ -464,6 +513,30 @@ mod tests {
             s.data.tags.interpolate_boundary,
             Some(InterpolateBoundary::EdgeOnly)
         );
+    }
+
+    #[test]
+    fn memory_budgets_parse_with_units_and_checked_products() {
+        assert_eq!(parse_memory_budget("1500000"), Ok(1_500_000));
+        assert_eq!(parse_memory_budget("512M"), Ok(512 << 20));
+        assert_eq!(parse_memory_budget("4G"), Ok(4 << 30));
+        assert_eq!(parse_memory_budget("4gib"), Ok(4 << 30));
+        assert_eq!(parse_memory_budget("64k"), Ok(64 << 10));
+        for bad in [
+            "",
+            "M",
+            "4X",
+            "-1",
+            "1.5G",
+            "0",
+            "0G",
+            "99999999999999999999",
+            "99999999999T",
+        ] {
+            assert!(parse_memory_budget(bad).is_err(), "{bad}");
+        }
+        assert_eq!(parse_precision("f32"), Ok(krpa_mesh::Precision::F32));
+        assert!(parse_precision("f64").is_err());
     }
 
     #[test]

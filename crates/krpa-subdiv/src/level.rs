@@ -358,7 +358,11 @@ impl Level {
         for (f, &size) in d.face_sizes.iter().enumerate() {
             let n = size as usize;
             if scheme == SchemeKind::Loop && n != 3 {
-                return Err(SubdivError::NotTriangle { face: f, size: n });
+                return Err(SubdivError::NotTriangle {
+                    scheme: "Loop",
+                    face: f,
+                    size: n,
+                });
             }
             at += n;
             face_offsets.push(at as u32);
@@ -782,7 +786,7 @@ impl Level {
 /// Rejects a NaN or negative sharpness (tag `index` of kind `what`); `+inf` and every value
 /// from [`SHARPNESS_INFINITE`] up are infinitely sharp, as in OpenSubdiv
 /// (`Sdc::Crease::IsInfinite`: `s >= 10`).
-fn check_sharpness(what: &'static str, index: usize, s: f32) -> Result<(), SubdivError> {
+pub(crate) fn check_sharpness(what: &'static str, index: usize, s: f32) -> Result<(), SubdivError> {
     if s.is_nan() {
         return Err(SubdivError::NanSharpness { what, index });
     }
