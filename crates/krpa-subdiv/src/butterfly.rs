@@ -33,9 +33,9 @@ use crate::{Primvar, TopologyDescriptor};
 /// [`SchemeError`] for faces that are not triangles, non-manifold or inconsistently oriented
 /// meshes, interior vertices of valence below 3, tags, or a point count that is not the
 /// vertex count;
-/// [`SubdivError::MemoryBudget`] when a level would need more than
+/// [`SubdivError::MemoryBudget`](crate::SubdivError::MemoryBudget) when a level would need more than
 /// [`DEFAULT_MEMORY_BUDGET`](crate::DEFAULT_MEMORY_BUDGET) bytes of topology (or `levels`
-/// is so large that the levels' bookkeeping alone would), [`SubdivError::NonFinite`] for a
+/// is so large that the levels' bookkeeping alone would), [`SubdivError::NonFinite`](crate::SubdivError::NonFinite) for a
 /// NaN or infinite point.
 ///
 /// ```

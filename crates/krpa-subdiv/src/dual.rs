@@ -26,9 +26,9 @@ use crate::{Primvar, TopologyDescriptor};
 /// three vertices or repeating a vertex, interior vertices of valence 2 (which would give a
 /// face of two vertices; CGAL makes that 2-gon), tags, or a point count that is not the
 /// vertex count;
-/// [`SubdivError::MemoryBudget`] when a level would need more than
+/// [`SubdivError::MemoryBudget`](crate::SubdivError::MemoryBudget) when a level would need more than
 /// [`DEFAULT_MEMORY_BUDGET`](crate::DEFAULT_MEMORY_BUDGET) bytes of topology (or `levels`
-/// is so large that the levels' bookkeeping alone would), [`SubdivError::NonFinite`] for a
+/// is so large that the levels' bookkeeping alone would), [`SubdivError::NonFinite`](crate::SubdivError::NonFinite) for a
 /// NaN or infinite point.
 ///
 /// ```

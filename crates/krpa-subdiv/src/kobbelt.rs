@@ -31,12 +31,12 @@ use crate::{Primvar, TopologyDescriptor};
 /// use them), new vertex `V + E + f` in face `f`.
 ///
 /// # Errors
-/// [`SubdivError::Extraordinary`] at another valence, [`SubdivError::NotQuad`] for other
+/// [`SubdivError::Extraordinary`](crate::SubdivError::Extraordinary) at another valence, [`SubdivError::NotQuad`](crate::SubdivError::NotQuad) for other
 /// polygons, and the other [`SchemeError`]s for non-manifold or inconsistently oriented
 /// meshes, tags, or a point count that is not the vertex count;
-/// [`SubdivError::MemoryBudget`] when a level would need more than
+/// [`SubdivError::MemoryBudget`](crate::SubdivError::MemoryBudget) when a level would need more than
 /// [`DEFAULT_MEMORY_BUDGET`](crate::DEFAULT_MEMORY_BUDGET) bytes of topology (or `levels`
-/// is so large that the levels' bookkeeping alone would), [`SubdivError::NonFinite`] for a
+/// is so large that the levels' bookkeeping alone would), [`SubdivError::NonFinite`](crate::SubdivError::NonFinite) for a
 /// NaN or infinite point.
 ///
 /// ```

@@ -27,9 +27,9 @@ use crate::{Primvar, TopologyDescriptor};
 /// # Errors
 /// [`SchemeError`] for faces that are not triangles, non-manifold or inconsistently
 /// oriented meshes, tags, or a point count that is not the vertex count;
-/// [`SubdivError::MemoryBudget`] when a level would need more than
+/// [`SubdivError::MemoryBudget`](crate::SubdivError::MemoryBudget) when a level would need more than
 /// [`DEFAULT_MEMORY_BUDGET`](crate::DEFAULT_MEMORY_BUDGET) bytes of topology (or `levels`
-/// is so large that the levels' bookkeeping alone would), [`SubdivError::NonFinite`] for a
+/// is so large that the levels' bookkeeping alone would), [`SubdivError::NonFinite`](crate::SubdivError::NonFinite) for a
 /// NaN or infinite point.
 ///
 /// ```
@@ -203,7 +203,7 @@ fn step<P: Primvar>(
 /// returned by [`sqrt3`] (or a base mesh).
 ///
 /// # Errors
-/// [`SubdivError::Boundary`] for a mesh with a boundary (the vertices of boundary faces have
+/// [`SubdivError::Boundary`](crate::SubdivError::Boundary) for a mesh with a boundary (the vertices of boundary faces have
 /// no such mask), and the validation errors of [`sqrt3`].
 ///
 /// ```

@@ -129,8 +129,11 @@ pub enum EvalError {
     },
 }
 
-/// The Catmull-Clark limit surface of a base mesh, evaluated exactly at `(face, u, v)`
-/// (see the [module docs](self)).
+/// The Catmull-Clark limit surface of a base mesh, evaluated exactly at `(face, u, v)` by
+/// feature-adaptive refinement (Niessner, Loop, Meyer and DeRose, TOG 31, 2012): a face is a
+/// bicubic B-spline patch where its neighbourhood is regular (phantom points `2 P_0 - P_1`
+/// across sharp or boundary edges), elsewhere the engine's [`Refiner`](crate::Refiner)
+/// refines its two rings once and the quadrant holding `(u, v)` is evaluated in its place.
 ///
 /// ```
 /// use krpa_scheme::{Options, SchemeKind};
