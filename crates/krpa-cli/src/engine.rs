@@ -295,15 +295,8 @@ pub fn subdivide(
     mut step: impl FnMut(),
 ) -> Result<Subdivided, CliError> {
     let t = Instant::now();
-    let tags = &data.tags;
-    let creases: Vec<[u32; 2]> = tags.creases.iter().map(|c| [c.v0, c.v1]).collect();
-    let crease_s: Vec<f32> = tags.creases.iter().map(|c| c.sharpness as f32).collect();
-    let corners: Vec<u32> = tags.corners.iter().map(|c| c.0).collect();
-    let corner_s: Vec<f32> = tags.corners.iter().map(|c| c.1 as f32).collect();
-    let d = TopologyDescriptor::new(data.positions.len(), &data.face_sizes, &data.face_vertices)
-        .with_creases(&creases, &crease_s)
-        .with_corners(&corners, &corner_s)
-        .with_holes(&tags.holes);
+    let arrays = TagArrays::of(data);
+    let d = arrays.descriptor(data);
     let mut r = Refiner::new(job.scheme, job.options, &d).map_err(|e| subdiv_error(name, e))?;
     // Tags that OpenSubdiv skips with a warning (a crease between vertices that share no
     // edge, a corner out of range) are skipped here too, and said on stderr.
@@ -439,6 +432,36 @@ fn level_tags(lv: &Level, job: &Job) -> SubdivTags {
         tags.smooth_triangles = None;
     }
     tags
+}
+
+/// The crease and corner tags of an OBJ file as the flat arrays a [`TopologyDescriptor`]
+/// borrows (one conversion for `subdivide`, `eval` and `tessellate`).
+pub struct TagArrays {
+    creases: Vec<[u32; 2]>,
+    crease_sharpness: Vec<f32>,
+    corners: Vec<u32>,
+    corner_sharpness: Vec<f32>,
+}
+
+impl TagArrays {
+    /// The arrays of `data`'s tags.
+    pub fn of(data: &ObjData) -> Self {
+        let tags = &data.tags;
+        TagArrays {
+            creases: tags.creases.iter().map(|c| [c.v0, c.v1]).collect(),
+            crease_sharpness: tags.creases.iter().map(|c| c.sharpness as f32).collect(),
+            corners: tags.corners.iter().map(|c| c.0).collect(),
+            corner_sharpness: tags.corners.iter().map(|c| c.1 as f32).collect(),
+        }
+    }
+
+    /// The descriptor of `data`'s faces with these creases and corners and its holes.
+    pub fn descriptor<'a>(&'a self, data: &'a ObjData) -> TopologyDescriptor<'a> {
+        TopologyDescriptor::new(data.positions.len(), &data.face_sizes, &data.face_vertices)
+            .with_creases(&self.creases, &self.crease_sharpness)
+            .with_corners(&self.corners, &self.corner_sharpness)
+            .with_holes(&data.tags.holes)
+    }
 }
 
 #[cfg(test)]

@@ -4,7 +4,7 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use krpa_mesh::obj::ObjData;
-use krpa_subdiv::{EvalError, LimitPoint, LimitSurface, TopologyDescriptor};
+use krpa_subdiv::{EvalError, LimitPoint, LimitSurface};
 
 use crate::meshio::{read_mesh, write_file, write_mesh};
 use crate::{Boundary, CliError, Creasing, Scheme, engine};
@@ -57,14 +57,8 @@ fn load(
         )));
     }
     let tags = &data.tags;
-    let creases: Vec<[u32; 2]> = tags.creases.iter().map(|c| [c.v0, c.v1]).collect();
-    let crease_s: Vec<f32> = tags.creases.iter().map(|c| c.sharpness as f32).collect();
-    let corners: Vec<u32> = tags.corners.iter().map(|c| c.0).collect();
-    let corner_s: Vec<f32> = tags.corners.iter().map(|c| c.1 as f32).collect();
-    let d = TopologyDescriptor::new(data.positions.len(), &data.face_sizes, &data.face_vertices)
-        .with_creases(&creases, &crease_s)
-        .with_corners(&corners, &corner_s)
-        .with_holes(&tags.holes);
+    let arrays = engine::TagArrays::of(&data);
+    let d = arrays.descriptor(&data);
     let options = engine::options(tags, boundary, creasing);
     let s =
         LimitSurface::new(kind, options, &d, &data.positions).map_err(|e| eval_error(&name, e))?;
