@@ -207,3 +207,59 @@ fn monomial_derivatives<S: Real>(s: S, t: S) -> [[S; 15]; 6] {
     }
     mono
 }
+
+/// The regular Loop patch over `points` (in the order of [`LOOP_PATCH_LATTICE`]) as the 15
+/// control points of a quartic Bezier triangle, in the layout of
+/// [`triangle`](crate::triangle#index-ordering) (`b_{ijk}` at
+/// [`triangle_index`](crate::triangle_index)`(4, i, j, k)`), with `i` the weight of corner
+/// `c0`, `j` of `c1` and `k` of `c2`: the patch at `(s, t)` is the Bezier triangle at
+/// barycentric `(1 - s - t, s, t)`.
+///
+/// A box-spline patch over one lattice triangle is a polynomial of total degree 4, so it is
+/// exactly one quartic Bezier triangle (Lai, *Fortran subroutines for B-nets of box
+/// splines on three- and four-directional meshes*, Numer. Algorithms 2, 1992). The points
+/// come from the power form ([`loop_patch_power_form`]): the monomial `s^a t^b` has the
+/// Bezier ordinates `C(j, a) C(k, b) / (C(4, a + b) C(a + b, a))` (zero where `j < a` or
+/// `k < b`), from expanding `s^a t^b (c0 + s + t)^(4 - a - b)` in the barycentric
+/// Bernstein basis.
+///
+/// ```
+/// use krpa_basis::{loop_patch_bezier_points, loop_patch_weights, triangle_index};
+/// let pts: [f64; 12] = core::array::from_fn(|k| ((k * 7) % 5) as f64);
+/// let b = loop_patch_bezier_points(&pts);
+/// // The corner ordinate b_{400} is the limit of c0: 1/2 for it, 1/12 per ring point.
+/// let limit = 0.5 * pts[0] + pts[1..7].iter().sum::<f64>() / 12.0;
+/// assert!((b[triangle_index(4, 4, 0, 0).unwrap()] - limit).abs() < 1e-14);
+/// // Inside, the Bernstein sum equals the box spline.
+/// let (s, t) = (0.3, 0.2);
+/// let w = loop_patch_weights(s, t);
+/// let direct: f64 = (0..12).map(|k| w[0][k] * pts[k]).sum();
+/// let mut bern = [0.0; 15];
+/// krpa_basis::triangle_bernstein_all_into(4, 1.0 - s - t, s, t, &mut bern).unwrap();
+/// let bezier: f64 = (0..15).map(|k| bern[k] * b[k]).sum();
+/// assert!((bezier - direct).abs() < 1e-14);
+/// ```
+pub fn loop_patch_bezier_points<P: Linear>(points: &[P; 12]) -> [P; 15] {
+    let power = loop_patch_power_form(points);
+    let binom = |n: usize, k: usize| -> f64 {
+        (0..k).fold(1.0, |acc, m| acc * (n - m) as f64 / (m + 1) as f64)
+    };
+    let mut out = [P::zero(); 15];
+    for (idx, slot) in out.iter_mut().enumerate() {
+        // Row r = j + k of the triangle layout holds k = 0..=r.
+        let r = (0..=4).find(|&r| (r + 1) * (r + 2) / 2 > idx).unwrap_or(4);
+        let k = idx - r * (r + 1) / 2;
+        let j = r - k;
+        let mut acc = P::zero();
+        for (m, &(a, b)) in MONOMIALS.iter().enumerate() {
+            let (a, b) = (a as usize, b as usize);
+            if a > j || b > k {
+                continue;
+            }
+            let w = binom(j, a) * binom(k, b) / (binom(4, a + b) * binom(a + b, a));
+            acc = acc.add_scaled(power[m], P::Scalar::from_f64(w));
+        }
+        *slot = acc;
+    }
+    out
+}

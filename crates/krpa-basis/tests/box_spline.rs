@@ -3,7 +3,10 @@
 //! (Loop's limit mask) and C2 continuity across the triangle's edges (the same box spline
 //! seen from the neighbouring lattice triangle).
 
-use krpa_basis::{LOOP_PATCH_LATTICE, loop_patch_weights};
+use krpa_basis::{
+    LOOP_PATCH_LATTICE, loop_patch_bezier_points, loop_patch_weights, triangle_bernstein_all_into,
+    triangle_index,
+};
 use proptest::prelude::*;
 
 /// The centred box spline `N(x, y)` at any point of the plane, from the patch over the
@@ -125,6 +128,51 @@ proptest! {
         let (a, b) = (box_spline(p.0, p.1), box_spline(q.0, q.1));
         for d in 0..6 {
             prop_assert!((a[d] - b[d]).abs() < 1e-7, "d = {d}: {} vs {}", a[d], b[d]);
+        }
+    }
+
+    /// The patch as a quartic Bezier triangle (`loop_patch_bezier_points`): the Bernstein
+    /// sum at barycentric `(1 - s - t, s, t)` equals the box-spline sum, for random nets.
+    #[test]
+    fn bezier_points_equal_the_box_spline(
+        s in 0.0..1.0f64,
+        f in 0.0..1.0f64,
+        pts in proptest::array::uniform12(-10.0..10.0f64),
+    ) {
+        let t = (1.0 - s) * f;
+        let b = loop_patch_bezier_points(&pts);
+        let mut bern = [0.0; 15];
+        triangle_bernstein_all_into(4, 1.0 - s - t, s, t, &mut bern).unwrap();
+        let bezier: f64 = bern.iter().zip(&b).map(|(w, p)| w * p).sum();
+        let w = loop_patch_weights(s, t);
+        let direct: f64 = w[0].iter().zip(&pts).map(|(w, p)| w * p).sum();
+        prop_assert!((bezier - direct).abs() < 1e-12, "{bezier} vs {direct}");
+    }
+}
+
+/// The B-net of the box spline `M_222` over a lattice triangle at its centre: 24 times the
+/// Bezier ordinates of the centre's basis function are the integers of the B-net as drawn
+/// in the box-spline literature (de Boor, Hoellig and Riemenschneider, *Box splines*, 1993):
+/// 12 at the centre and next to it (the gradient vanishes at the maximum), 2 at the two
+/// far corners (its Loop limit weight 1/12), symmetric under swapping `c1` and `c2`.
+#[test]
+fn bezier_points_of_the_centre_function() {
+    let mut pts = [0.0f64; 12];
+    pts[0] = 1.0;
+    let b = loop_patch_bezier_points(&pts);
+    // In the layout of krpa_basis::triangle: (4,0,0), (3,1,0), (3,0,1), (2,2,0), ...
+    let expected = [12, 12, 12, 8, 10, 8, 4, 6, 6, 4, 2, 3, 4, 3, 2];
+    for (k, (&x, &e)) in b.iter().zip(&expected).enumerate() {
+        assert!(
+            (24.0 * x - f64::from(e)).abs() < 1e-13,
+            "ordinate {k}: {} vs {e}",
+            24.0 * x
+        );
+    }
+    let at = |i, j, k| b[triangle_index(4, i, j, k).unwrap()];
+    for i in 0..=4 {
+        for j in 0..=4 - i {
+            assert!((at(i, j, 4 - i - j) - at(i, 4 - i - j, j)).abs() < 1e-15);
         }
     }
 }

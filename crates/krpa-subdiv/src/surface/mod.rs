@@ -34,7 +34,8 @@
 //! surfaces*, SIGGRAPH 1998 course notes; the basis in krpa-basis), straight infinitely sharp
 //! or boundary creases through their corners boundary rules of the patch (phantom points by
 //! the parallelogram rule); everything else is refined locally as above, a triangle into
-//! its three corner children and the middle one.
+//! its three corner children and the middle one. Regular triangles are exported as quartic
+//! Bezier triangles (`patches.rs`, feature `patch`).
 //!
 //! Not built yet: Stam's eigenbasis method for Loop (pieces next to one extraordinary
 //! vertex are refined locally instead); tessellation of Catmull-Clark non-quads.
