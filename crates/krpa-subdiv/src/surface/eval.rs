@@ -1380,6 +1380,10 @@ pub(crate) fn vertex_limit(
                 .any(|&e| !settled(lev.edge_sharpness(e as usize)))
             || lev.vertex_rule(v) == Rule::Dart
             || (lev.vertex_rule(v) == Rule::Smooth && lev.is_vertex_boundary(v))
+            // Interior valence 2: the level-0 limit mask is not the limit there (the
+            // pillow of two quads: a third of the box off); refined to the last level.
+            || (!lev.is_vertex_boundary(v) && lev.vertex_faces(v).len() <= 2)
+        // not a weight: a valence
         {
             return Ok(None);
         }
