@@ -38,7 +38,7 @@
 //! Bezier triangles (`patches.rs`, feature `patch`).
 //!
 //! Not built yet: Stam's eigenbasis method for Loop (pieces next to one extraordinary
-//! vertex are refined locally instead); tessellation of Catmull-Clark non-quads.
+//! vertex are refined locally instead).
 
 mod curvature;
 mod eval;

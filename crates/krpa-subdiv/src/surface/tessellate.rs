@@ -47,7 +47,9 @@ impl LimitSurface {
                 what: "a tolerance that is not positive and finite",
             });
         }
-        let mut rate = 1;
+        // Non-quads (Catmull-Clark) take even rates (see `tessellate`).
+        let ngons = (0..self.num_faces()).any(|f| self.has_limit(f) && self.num_subfaces(f) != 1);
+        let mut rate = if ngons { 2 } else { 1 }; // not a weight: the smallest rate
         while rate <= 1024 {
             if self.chordal_error(rate)? <= tolerance {
                 return Ok(rate);
@@ -67,7 +69,7 @@ impl LimitSurface {
         let h = 1.0 / rate as f64;
         let mut worst = 0.0f64;
         for f in 0..self.num_faces() {
-            // Non-quads (Bfr's sub-faces) are not tessellated yet.
+            // Non-quads (Bfr's sub-faces) are not sampled: the quads' error bounds the rate.
             if !self.has_limit(f) || self.num_subfaces(f) != 1 {
                 continue;
             }
@@ -107,14 +109,16 @@ impl LimitSurface {
     /// edge or at a corner is evaluated once (from the lowest-numbered face that has it) and
     /// shared by index, so neighbouring faces agree bit for bit and a closed input gives a
     /// closed 2-manifold with the input's Euler characteristic. Faces without a limit
-    /// (holes, boundary faces under boundary interpolation none) and, for now, Catmull-Clark
-    /// faces that are not quads are left out (evaluate those by sub-face with
-    /// [`LimitSurface::evaluate_grid`]). Under Loop every triangle becomes `rate^2`
-    /// [`Tessellation::triangles`] at the barycentric points `(i, j) / rate`, welded the
-    /// same way.
+    /// (holes, boundary faces under boundary interpolation none) are left out. A
+    /// Catmull-Clark face that is not a quad is tessellated by Bfr's sub-faces (one quad per
+    /// corner, [`LimitSurface::evaluate_subface`]), each into `(rate / 2)^2` quads, so its
+    /// base edges have `rate` segments as a quad's do; its vertices record Bfr's `(u, v)`
+    /// of the face. Under Loop every triangle becomes `rate^2` [`Tessellation::triangles`]
+    /// at the barycentric points `(i, j) / rate`, welded the same way.
     ///
     /// # Errors
-    /// [`EvalError::Unsupported`] for `rate` 0 or above 1024.
+    /// [`EvalError::Unsupported`] for `rate` 0 or above 1024, and for an odd rate when a
+    /// Catmull-Clark face with a limit surface is not a quad (naming the face).
     ///
     /// ```
     /// # use krpa_scheme::{Options, SchemeKind}; use krpa_subdiv::*;
@@ -149,8 +153,11 @@ impl LimitSurface {
         };
         let uv = |i: usize, j: usize| (i as f64 / n as f64, j as f64 / n as f64);
         for f in 0..lev.num_faces() {
-            // Non-quads (Bfr's sub-faces) are not tessellated yet.
-            if !self.has_limit(f) || self.num_subfaces(f) != 1 {
+            if !self.has_limit(f) {
+                continue;
+            }
+            if self.num_subfaces(f) != 1 {
+                self.tessellate_ngon(&mut t, &mut weld, f, n)?;
                 continue;
             }
             let c = lev.face_vertices(f);
@@ -189,6 +196,127 @@ impl LimitSurface {
             }
         }
         Ok(t)
+    }
+
+    /// One non-quad face `f` of Catmull-Clark at rate `n` (even): each of Bfr's sub-faces
+    /// (the quad at a corner, `s` towards the middle of edge `k`, `t` towards the middle of
+    /// edge `k - 1`) into `(n / 2)^2` quads, so that each base edge has `n` segments as a
+    /// quad's does. Base corners and edges are welded with the neighbours (`weld`); the
+    /// lines from the edge middles to the face centre and the centre are shared between the
+    /// face's own sub-faces. Parameters are recorded in Bfr's `(u, v)` of the face.
+    fn tessellate_ngon(
+        &self,
+        t: &mut Tessellation,
+        weld: &mut Welder,
+        f: usize,
+        n: usize,
+    ) -> Result<(), EvalError> {
+        // not a weight: sub-faces take half the rate
+        if !n.is_multiple_of(2) {
+            return Err(EvalError::Unsupported {
+                face: f,
+                what: "an odd tessellation rate on a non-quad face (each of its sub-faces takes half the rate)",
+            });
+        }
+        let c = self.base().face_vertices(f).to_vec();
+        let m = c.len();
+        let h = n / 2; // not a weight: a sub-face spans half of each base edge
+        let udim = super::eval::subface_udim(m);
+        let push = |t: &mut Tessellation, k: usize, i: usize, j: usize| -> Result<u32, EvalError> {
+            let (s, tt) = (i as f64 / h as f64, j as f64 / h as f64);
+            let p = self.evaluate_subface(f, k, s, tt)?;
+            t.positions.push(p.position);
+            t.normals.push(p.normal());
+            let half = 0.5; // not a weight: a sub-face is half a tile
+            let (tu, tv) = ((k % udim) as f64, (k / udim) as f64);
+            t.params.push((f as u32, tu + half * s, tv + half * tt));
+            Ok(t.positions.len() as u32 - 1)
+        };
+        // Base corners.
+        let mut corner = Vec::with_capacity(m);
+        for (k, &v) in c.iter().enumerate() {
+            let id = match weld.corner_ids.get(&v) {
+                Some(&id) => id,
+                None => {
+                    let id = push(t, k, 0, 0)?;
+                    weld.corner_ids.insert(v, id);
+                    id
+                }
+            };
+            corner.push(id);
+        }
+        // Base edges: step s (1..n) of edge k from corner k lies in sub-face k at (s, 0)
+        // up to the middle, beyond it in sub-face k + 1 at (0, n - s).
+        let mut edge = vec![Vec::with_capacity(n - 1); m];
+        for k in 0..m {
+            let (a, b) = (c[k], c[(k + 1) % m]);
+            let key = (a.min(b), a.max(b));
+            let forward = a < b;
+            let (start, owner_forward) = match weld.edge_ids.get(&key) {
+                Some(&x) => x,
+                None => {
+                    let start = t.positions.len() as u32;
+                    for s in 1..n {
+                        if s <= h {
+                            push(t, k, s, 0)?;
+                        } else {
+                            push(t, (k + 1) % m, 0, n - s)?;
+                        }
+                    }
+                    weld.edge_ids.insert(key, (start, forward));
+                    (start, forward)
+                }
+            };
+            for s in 1..n {
+                let step = if forward == owner_forward { s } else { n - s };
+                edge[k].push(start + step as u32 - 1);
+            }
+        }
+        let edge_at = |k: usize, s: usize| {
+            if s == 0 {
+                corner[k]
+            } else if s == n {
+                corner[(k + 1) % m]
+            } else {
+                edge[k][s - 1]
+            }
+        };
+        // The centre and the spokes: spoke k from the middle of edge k (step 0) to the
+        // centre (step h), sub-face k's line s = 1.
+        let centre = push(t, 0, h, h)?;
+        let mut spoke = Vec::with_capacity(m);
+        for k in 0..m {
+            let mut ids = Vec::with_capacity(h + 1);
+            ids.push(edge_at(k, h));
+            for j in 1..h {
+                ids.push(push(t, k, h, j)?);
+            }
+            ids.push(centre);
+            spoke.push(ids);
+        }
+        for k in 0..m {
+            let prev = (k + m - 1) % m;
+            let mut grid = vec![0u32; (h + 1) * (h + 1)];
+            for j in 0..=h {
+                for i in 0..=h {
+                    grid[j * (h + 1) + i] = match (i, j) {
+                        (i, 0) => edge_at(k, i),
+                        (0, j) => edge_at(prev, n - j),
+                        (i, j) if i == h => spoke[k][j],
+                        (i, j) if j == h => spoke[prev][i],
+                        (i, j) => push(t, k, i, j)?,
+                    };
+                }
+            }
+            for j in 0..h {
+                for i in 0..h {
+                    let at = |i: usize, j: usize| grid[j * (h + 1) + i];
+                    t.quads
+                        .push([at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)]);
+                }
+            }
+        }
+        Ok(())
     }
 
     /// [`chordal_error`](Self::chordal_error) of Loop's triangle grids: at the centroid and
