@@ -174,6 +174,24 @@ pub fn loop_power_form_derivatives<P: Linear>(c: &[P; 15], s: P::Scalar, t: P::S
     })
 }
 
+/// The 15 monomials of the power form ([`loop_patch_power_form`]'s order `1, t, s, t^2, s t,
+/// s^2, ...`) at `(s, t)`, with their five partial derivatives: rows position, `d/ds`, `d/dt`,
+/// `d2/ds2`, `d2/ds dt`, `d2/dt2`. [`loop_power_form_derivatives`] is the product of a
+/// power form with these rows; computing them once per parameter lets many patches share
+/// them (a grid of points evaluated on every face of a mesh).
+///
+/// ```
+/// use krpa_basis::loop_monomial_derivatives;
+/// let m = loop_monomial_derivatives(0.5_f64, 0.25);
+/// // The monomial s t (index 4) is 1/8, its d/ds is t, its d2/ds dt is 1.
+/// assert_eq!((m[0][4], m[1][4], m[4][4]), (0.125, 0.25, 1.0));
+/// // s^2 (index 5): d2/ds2 = 2; t^4 (index 10): d2/dt2 = 12 t^2.
+/// assert_eq!((m[3][5], m[5][10]), (2.0, 0.75));
+/// ```
+pub fn loop_monomial_derivatives<S: Real>(s: S, t: S) -> [[S; 15]; 6] {
+    monomial_derivatives(s, t)
+}
+
 /// Each monomial of [`MONOMIALS`] at `(s, t)` with its five partial derivatives.
 fn monomial_derivatives<S: Real>(s: S, t: S) -> [[S; 15]; 6] {
     let mut ps = [S::one(); 5];

@@ -34,14 +34,15 @@ pub(crate) fn for_each_limit(
 ) {
     let options = &refiner.options();
     let l = refiner.level(level);
+    let all = 0..l.num_vertices();
     match refiner.scheme() {
         SchemeKind::Bilinear => {
-            limit_terms::<Bilinear>(options, l, tangents, |v, t| f(v, Ok(t)));
+            limit_terms::<Bilinear>(options, l, all, tangents, |v, t| f(v, Ok(t)));
         }
         SchemeKind::CatmullClark => {
-            limit_terms::<CatmullClark>(options, l, tangents, |v, t| f(v, Ok(t)));
+            limit_terms::<CatmullClark>(options, l, all, tangents, |v, t| f(v, Ok(t)));
         }
-        SchemeKind::Loop => limit_terms::<Loop>(options, l, tangents, |v, t| f(v, Ok(t))),
+        SchemeKind::Loop => limit_terms::<Loop>(options, l, all, tangents, |v, t| f(v, Ok(t))),
         // The step from an odd level trisects the boundary (`Refinement::trisects`).
         SchemeKind::Sqrt3 => sqrt3_terms(l, level % 2 == 1, tangents, f), // not a weight: parity
         SchemeKind::DooSabin | SchemeKind::MidEdge => face_terms(refiner.scheme(), l, tangents, f),
@@ -332,6 +333,7 @@ fn interpolating_terms(
 fn limit_terms<S: Scheme>(
     options: &Options,
     level: &Level,
+    vertices: core::ops::Range<usize>,
     tangents: bool,
     mut f: impl FnMut(usize, &LimitTerms),
 ) {
@@ -344,7 +346,7 @@ fn limit_terms<S: Scheme>(
         tan1: Vec::new(),
         tan2: Vec::new(),
     };
-    for v in 0..level.num_vertices() {
+    for v in vertices {
         terms.pos.clear();
         terms.tan1.clear();
         terms.tan2.clear();
@@ -393,6 +395,43 @@ fn limit_terms<S: Scheme>(
         }
         f(v, &terms);
     }
+}
+
+/// The limit position and the two limit tangents of vertex `v` of `level` alone, with the
+/// masks and arithmetic of [`PrimvarRefiner::limit`] (bit for bit its values at `v`), for
+/// the limit evaluator, which needs one vertex of a local mesh. `None` for the schemes
+/// other than Catmull-Clark and Loop, or `v` or `src` out of range.
+pub(crate) fn limit_of_vertex<P: Primvar>(
+    refiner: &crate::Refiner,
+    level: usize,
+    v: usize,
+    src: &[P],
+) -> Option<[P; 3]> {
+    if level >= refiner.num_levels() {
+        return None;
+    }
+    let l = refiner.level(level);
+    let first = src.get(v)?.clone();
+    if v >= l.num_vertices() || src.len() != l.num_vertices() {
+        return None;
+    }
+    let options = refiner.options();
+    let mut out = None;
+    let mut emit = |_: usize, t: &LimitTerms| {
+        let mut r = [first.clone(), first.clone(), first.clone()];
+        apply(&mut r[0], src, &t.pos);
+        apply(&mut r[1], src, &t.tan1);
+        apply(&mut r[2], src, &t.tan2);
+        out = Some(r);
+    };
+    match refiner.scheme() {
+        SchemeKind::CatmullClark => {
+            limit_terms::<CatmullClark>(&options, l, v..v + 1, true, &mut emit)
+        }
+        SchemeKind::Loop => limit_terms::<Loop>(&options, l, v..v + 1, true, &mut emit),
+        _ => return None,
+    }
+    out
 }
 
 fn apply<P: Primvar>(dst: &mut P, src: &[P], terms: &[(u32, f64)]) {

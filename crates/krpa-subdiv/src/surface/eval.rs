@@ -180,6 +180,19 @@ pub(crate) struct Piece {
     pub(crate) jac: [[f64; 2]; 2],
 }
 
+/// The samples of a grid of size `k` and their basis weights, made once and shared by
+/// every face of [`LimitSurface::evaluate_grids`].
+struct GridPlan {
+    k: usize,
+    /// `(index, u, v)` of each point: the `k x k` grid, `i` fastest, or (Loop) Bfr's
+    /// triangle grid.
+    samples: Vec<(usize, f64, f64)>,
+    /// Catmull-Clark: the B-spline weights at `i / (k - 1)` for `i < k` (`u` and `v` alike).
+    weights: Vec<[[f64; 4]; 3]>,
+    /// Loop: the power-form monomials of each sample, by its index.
+    monomials: Vec<tri::Monomials>,
+}
+
 impl LimitSurface {
     /// The limit surface of `descriptor` under `scheme` and `options` with base points
     /// `points` (one per vertex).
@@ -322,7 +335,15 @@ impl LimitSurface {
         out: &mut [LimitPoint],
     ) -> Result<(), EvalError> {
         self.check_face(face)?;
-        tri::evaluate_samples(&self.refiner, &self.points, &self.bases, face, samples, out)
+        tri::evaluate_samples(
+            &self.refiner,
+            &self.points,
+            &self.bases,
+            face,
+            samples,
+            None,
+            out,
+        )
     }
 
     /// Whether the scheme is Loop (triangles, barycentric `(u, v)`).
@@ -516,42 +537,73 @@ impl LimitSurface {
     /// ```
     pub fn evaluate_grid(&self, face: usize, k: usize) -> Result<Vec<LimitPoint>, EvalError> {
         self.check_face(face)?;
+        let plan = self.grid_plan(k).ok_or(EvalError::Unsupported {
+            face,
+            what: "a grid size outside 2 to 4096",
+        })?;
+        self.grid_with(face, &plan)
+    }
+
+    /// The samples and basis weights of a grid of size `k`, or `None` for `k` outside 2 to
+    /// 4096.
+    fn grid_plan(&self, k: usize) -> Option<GridPlan> {
         if !(2..=4096).contains(&k) {
-            return Err(EvalError::Unsupported {
-                face,
-                what: "a grid size outside 2 to 4096",
-            });
+            return None;
         }
         let h = 1.0 / (k - 1) as f64;
-        if self.is_loop() {
+        let samples: Vec<(usize, f64, f64)> = if self.is_loop() {
             // Bfr's triangle grid: the points i + j <= k - 1, in rows of increasing j.
-            let samples: Vec<(usize, f64, f64)> = (0..k)
+            (0..k)
                 .flat_map(|j| (0..k - j).map(move |i| (i, j)))
                 .enumerate()
                 .map(|(n, (i, j))| (n, i as f64 * h, j as f64 * h))
+                .collect()
+        } else {
+            (0..k * k)
+                .map(|n| (n, (n % k) as f64 * h, (n / k) as f64 * h))
+                .collect()
+        };
+        let (weights, monomials) = if self.is_loop() {
+            let m = samples
+                .iter()
+                .map(|&(_, u, v)| krpa_basis::loop_monomial_derivatives(u, v))
                 .collect();
+            (Vec::new(), m)
+        } else {
+            let w = (0..k).map(|i| bspline_weights(i as f64 * h)).collect();
+            (w, Vec::new())
+        };
+        Some(GridPlan {
+            k,
+            samples,
+            weights,
+            monomials,
+        })
+    }
+
+    /// [`evaluate_grid`](Self::evaluate_grid) of a checked `face` with a precomputed plan.
+    fn grid_with(&self, face: usize, plan: &GridPlan) -> Result<Vec<LimitPoint>, EvalError> {
+        let (k, samples) = (plan.k, plan.samples.as_slice());
+        if self.is_loop() {
             let mut out = vec![LimitPoint::default(); samples.len()];
             tri::evaluate_samples(
                 &self.refiner,
                 &self.points,
                 &self.bases,
                 face,
-                &samples,
+                samples,
+                Some(&plan.monomials),
                 &mut out,
             )?;
             return Ok(out);
         }
-        let samples: Vec<(usize, f64, f64)> = (0..k * k)
-            .map(|n| (n, (n % k) as f64 * h, (n / k) as f64 * h))
-            .collect();
         let subs = self.num_subfaces(face);
         if subs != 1 {
             // One k x k grid per sub-face in corner order, (s, t) = (i, j) / (k - 1).
             let mut out = vec![LimitPoint::default(); subs * k * k];
-            self.subface_samples(face, 0..subs, &samples, &mut out)?;
+            self.subface_samples(face, 0..subs, samples, &mut out)?;
             return Ok(out);
         }
-        let mut out = vec![LimitPoint::default(); k * k];
         let piece = Piece {
             face,
             rotation: 0,
@@ -559,13 +611,22 @@ impl LimitSurface {
         };
         let base = self.refiner.level(0);
         if let Some(g) = regular_net(base, &self.points, piece) {
-            for &(n, u, v) in &samples {
-                out[n] = bspline_point(&g, u, v, piece.jac);
+            // The grid's rows share their v: the net is contracted along v once per row,
+            // the same arithmetic as `bspline_point` at each point.
+            let mut out = Vec::with_capacity(k * k);
+            for wv in &plan.weights {
+                let col = bspline_columns(&g, wv);
+                out.extend(
+                    plan.weights
+                        .iter()
+                        .map(|wu| bspline_from_columns(&col, wu, piece.jac)),
+                );
             }
             return Ok(out);
         }
+        let mut out = vec![LimitPoint::default(); k * k];
         if let Some(mut sp) = stam_patch(base, &self.points, piece, &self.bases) {
-            for &(n, u, v) in &samples {
+            for &(n, u, v) in samples {
                 out[n] = sp.evaluate(u, v, MAX_DEPTH);
             }
             return Ok(out);
@@ -575,7 +636,7 @@ impl LimitSurface {
             face: local.face,
             ..piece
         };
-        descend(&self.bases, local, piece, &samples, &mut out, 0)?;
+        descend(&self.bases, local, piece, samples, &mut out, 0)?;
         Ok(out)
     }
 
@@ -600,17 +661,22 @@ impl LimitSurface {
         faces: &[usize],
         k: usize,
     ) -> Result<Vec<Vec<LimitPoint>>, EvalError> {
+        // The samples and weights are the same for every face: made once.
+        let Some(plan) = self.grid_plan(k) else {
+            return faces.iter().map(|&f| self.evaluate_grid(f, k)).collect();
+        };
+        let one = |&f: &usize| {
+            self.check_face(f)?;
+            self.grid_with(f, &plan)
+        };
         #[cfg(feature = "rayon")]
         {
             use rayon::prelude::*;
-            faces
-                .par_iter()
-                .map(|&f| self.evaluate_grid(f, k))
-                .collect()
+            faces.par_iter().map(one).collect()
         }
         #[cfg(not(feature = "rayon"))]
         {
-            faces.iter().map(|&f| self.evaluate_grid(f, k)).collect()
+            faces.iter().map(one).collect()
         }
     }
 
@@ -663,6 +729,7 @@ impl LimitSurface {
                 &self.bases,
                 face,
                 &[(0, u, v)],
+                None,
                 &mut out,
             )?;
             let [p] = out;
@@ -1250,7 +1317,18 @@ fn regular_patch(lev: &Level, pts: &[P3], piece: Piece, s: f64, t: f64) -> Optio
 pub(crate) fn bspline_point(g: &[[P3; 4]; 4], s: f64, t: f64, jac: [[f64; 2]; 2]) -> LimitPoint {
     let m = bspline_matrix::<f64>();
     let (wu, wv) = (matrix_weights(&m, s), matrix_weights(&m, t));
-    // Contract along t first: col[i][b] = sum_j wv[b][j] g[i][j].
+    bspline_from_columns(&bspline_columns(g, &wv), &wu, jac)
+}
+
+/// The uniform cubic B-spline weights (with first and second derivatives) at `t`, as
+/// [`bspline_point`] takes them.
+pub(crate) fn bspline_weights(t: f64) -> [[f64; 4]; 3] {
+    matrix_weights(&bspline_matrix::<f64>(), t)
+}
+
+/// The net contracted along `t` with the weights `wv` of one `t`:
+/// `col[i][b] = sum_j wv[b][j] g[i][j]`; shared by the points of a grid row.
+pub(crate) fn bspline_columns(g: &[[P3; 4]; 4], wv: &[[f64; 4]; 3]) -> [[P3; 3]; 4] {
     let mut col = [[[0.0; 3]; 3]; 4];
     for (i, row) in g.iter().enumerate() {
         for (b, w) in wv.iter().enumerate() {
@@ -1263,6 +1341,16 @@ pub(crate) fn bspline_point(g: &[[P3; 4]; 4], s: f64, t: f64, jac: [[f64; 2]; 2]
             col[i][b] = acc;
         }
     }
+    col
+}
+
+/// The point of [`bspline_point`] from the columns of its `t` ([`bspline_columns`]) and the
+/// weights `wu` of its `s`.
+pub(crate) fn bspline_from_columns(
+    col: &[[P3; 3]; 4],
+    wu: &[[f64; 4]; 3],
+    jac: [[f64; 2]; 2],
+) -> LimitPoint {
     let sum = |a: usize, b: usize| -> P3 {
         let mut acc = [0.0; 3];
         for i in 0..4 {
@@ -1288,6 +1376,19 @@ pub(crate) fn bspline_point(g: &[[P3; 4]; 4], s: f64, t: f64, jac: [[f64; 2]; 2]
 /// Derivatives in the piece's `(s, t)` to the base face's `(u, v)`:
 /// `[P_u P_v] = [P_s P_t] J^-1`, `H_uv = J^-T H_st J^-1`.
 pub(crate) fn to_base(l: &[P3; 6], jac: [[f64; 2]; 2]) -> LimitPoint {
+    if jac == [[1.0, 0.0], [0.0, 1.0]] {
+        // The identity (a base face evaluated in place): the general formula below gives
+        // these values up to the sign of zero terms, which `==` does not see.
+        return LimitPoint {
+            position: l[0],
+            du: l[1],
+            dv: l[2],
+            duu: l[3],
+            duv: l[4],
+            dvv: l[5],
+            irregular: false,
+        };
+    }
     let det = jac[0][0] * jac[1][1] - jac[0][1] * jac[1][0];
     let k = [
         [jac[1][1] / det, -jac[0][1] / det],
@@ -1384,13 +1485,15 @@ pub(crate) fn vertex_limit(
             return Ok(None);
         }
     }
-    let n = lev.num_vertices();
-    let (mut p, mut t1, mut t2) = (vec![[0.0; 3]; n], vec![[0.0; 3]; n], vec![[0.0; 3]; n]);
-    PrimvarRefiner::new(r).limit(0, pts, &mut p, Some((&mut t1, &mut t2)))?;
+    // The vertex's masks alone (the values `PrimvarRefiner::limit` gives it).
+    let [position, du, dv] =
+        crate::limit::limit_of_vertex(r, 0, v, pts).ok_or(EvalError::Internal {
+            what: "no limit masks at a local vertex",
+        })?;
     Ok(Some(LimitPoint {
-        position: p[v],
-        du: t1[v],
-        dv: t2[v],
+        position,
+        du,
+        dv,
         irregular: true,
         ..LimitPoint::default()
     }))

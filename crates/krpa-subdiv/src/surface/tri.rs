@@ -22,7 +22,7 @@ use super::eval::{
 };
 use super::stam::{StamBasis, stam_tri_patch};
 use crate::{Level, PrimvarRefiner, Refiner};
-use krpa_basis::{LOOP_PATCH_LATTICE, loop_patch_power_form, loop_power_form_derivatives};
+use krpa_basis::{LOOP_PATCH_LATTICE, loop_monomial_derivatives, loop_patch_power_form};
 use krpa_scheme::{LOOP_PHANTOM_POINT_WEIGHTS, Rule, SHARPNESS_INFINITE};
 
 type P3 = [f64; 3];
@@ -242,7 +242,25 @@ pub(crate) fn tri_point(g: &[P3; 12], s: f64, t: f64, jac: [[f64; 2]; 2]) -> Lim
 
 /// The patch in power form ([`loop_patch_power_form`], once per patch) at `(s, t)`.
 pub(crate) fn tri_power_point(c: &[P3; 15], s: f64, t: f64, jac: [[f64; 2]; 2]) -> LimitPoint {
-    to_base(&loop_power_form_derivatives(c, s, t), jac)
+    tri_power_point_with(c, &loop_monomial_derivatives(s, t), jac)
+}
+
+/// The monomials of a point with their derivatives ([`loop_monomial_derivatives`]).
+pub(crate) type Monomials = [[f64; 15]; 6];
+
+/// [`tri_power_point`] with the point's monomials computed beforehand (once per grid
+/// point for all faces); the same arithmetic.
+pub(crate) fn tri_power_point_with(c: &[P3; 15], w: &Monomials, jac: [[f64; 2]; 2]) -> LimitPoint {
+    let l: [P3; 6] = core::array::from_fn(|d| {
+        let mut acc = [0.0; 3];
+        for (x, cm) in w[d].iter().zip(c) {
+            acc[0] += x * cm[0];
+            acc[1] += x * cm[1];
+            acc[2] += x * cm[2];
+        }
+        acc
+    });
+    to_base(&l, jac)
 }
 
 /// The child triangle holding `(s, t)` (0, 1, 2: the corner children; 3: the middle one),
@@ -347,12 +365,16 @@ fn corner_limit(
 
 /// Evaluates `samples` (`(index, u, v)`) of base triangle `face` of `r` (points `pts`)
 /// into `out[index]`.
+///
+/// `monomials`, when given, holds the monomials of each sample's `(u, v)` by its index
+/// (a grid's, computed once for all faces).
 pub(crate) fn evaluate_samples(
     r: &Refiner,
     pts: &[P3],
     bases: &[Option<StamBasis>],
     face: usize,
     samples: &[(usize, f64, f64)],
+    monomials: Option<&[Monomials]>,
     out: &mut [LimitPoint],
 ) -> Result<(), EvalError> {
     let base = r.level(0);
@@ -364,7 +386,10 @@ pub(crate) fn evaluate_samples(
     if let Some(g) = regular_tri_net(base, pts, piece) {
         let c = loop_patch_power_form(&g);
         for &(n, u, v) in samples {
-            out[n] = tri_power_point(&c, u, v, piece.jac);
+            out[n] = match monomials.and_then(|m| m.get(n)) {
+                Some(w) => tri_power_point_with(&c, w, piece.jac),
+                None => tri_power_point(&c, u, v, piece.jac),
+            };
         }
         return Ok(());
     }
@@ -402,7 +427,8 @@ fn descend(
     depth: usize,
 ) -> Result<(), EvalError> {
     let lev = local.level(0);
-    let net = regular_tri_net(lev, points, piece);
+    // The power form once per patch (`tri_point` would redo it per point).
+    let net = regular_tri_net(lev, points, piece).map(|g| loop_patch_power_form(&g));
     let force = depth >= MAX_DEPTH;
     let mut stam = match (&net, force) {
         (None, false) => stam_tri_patch(lev, points, piece, bases),
@@ -412,8 +438,8 @@ fn descend(
     for &(n, s, t) in samples {
         if let Some(q) = corner_limit(&local, points, piece, s, t, force)? {
             out[n] = q;
-        } else if let Some(g) = &net {
-            out[n] = tri_point(g, s, t, piece.jac);
+        } else if let Some(c) = &net {
+            out[n] = tri_power_point(c, s, t, piece.jac);
         } else if let Some(sp) = &mut stam {
             out[n] = sp.evaluate(s, t, MAX_DEPTH - depth);
         } else {
@@ -447,8 +473,9 @@ fn descend(
         };
         let lev1 = r.level(1);
         if let Some(g) = regular_tri_net(lev1, &pts, next) {
+            let c = loop_patch_power_form(&g);
             for &(n, s, t) in &inside {
-                out[n] = tri_point(&g, s, t, next.jac);
+                out[n] = tri_power_point(&c, s, t, next.jac);
             }
             continue;
         }
