@@ -251,15 +251,15 @@ pub(crate) type Monomials = [[f64; 15]; 6];
 /// [`tri_power_point`] with the point's monomials computed beforehand (once per grid
 /// point for all faces); the same arithmetic.
 pub(crate) fn tri_power_point_with(c: &[P3; 15], w: &Monomials, jac: [[f64; 2]; 2]) -> LimitPoint {
-    let l: [P3; 6] = core::array::from_fn(|d| {
-        let mut acc = [0.0; 3];
-        for (x, cm) in w[d].iter().zip(c) {
+    // Plain loops (a closure per row is not inlined and costs twice the arithmetic).
+    let mut l = [[0.0; 3]; 6];
+    for (acc, row) in l.iter_mut().zip(w) {
+        for (x, cm) in row.iter().zip(c) {
             acc[0] += x * cm[0];
             acc[1] += x * cm[1];
             acc[2] += x * cm[2];
         }
-        acc
-    });
+    }
     to_base(&l, jac)
 }
 
