@@ -19,8 +19,9 @@ cargo build --release -q -p krpa-cli -p ffi-ref --bins
 KRPA=target/release/krpa
 OSD=target/release/osd_subdivide
 
-# one RUN: prints "wall_s user_s rss_mib out_bytes write_s" (write_s: the write phase of
-# krpa's --stats (on stderr); 0 for the peer, which does not time it apart)
+# one RUN: prints "wall_s user_s rss_mib out_bytes write_s verts" (write_s: the write phase
+# of krpa's --stats (on stderr); 0 for the peer, which does not time it apart; verts: the
+# output vertices of krpa's --stats, 0 for the peer)
 measure() {
     local out=$1; shift
     rm -f "$out"
@@ -28,19 +29,22 @@ measure() {
         cat "$TMP/err" >&2; exit 1; }
     local ws
     ws=$(cat "$TMP/stdout" "$TMP/err" | grep -o '"write":[0-9]*' | cut -d: -f2 || true)
-    awk -v bytes="$(stat -c %s "$out")" -v ws="${ws:-0}" '
+    nv=$(cat "$TMP/stdout" "$TMP/err" | grep -o '"output":{[^}]*}' | grep -o '"vertices":[0-9]*' |
+        cut -d: -f2 || true)
+    awk -v bytes="$(stat -c %s "$out")" -v ws="${ws:-0}" -v nv="${nv:-0}" '
         /Elapsed \(wall clock\)/ { n = split($NF, t, ":"); w = 0;
                                    for (i = 1; i <= n; i++) w = w * 60 + t[i] }
         /User time/              { u = $NF }
         /Maximum resident set/   { r = $NF / 1024 }
-        END { printf "%.2f %.2f %.0f %d %.3f\n", w, u, r, bytes, ws / 1e9 }' "$TMP/time"
+        /Maximum resident set/   { kb = $NF }
+        END { printf "%.2f %.2f %.0f %d %.3f %d %d\n", w, u, r, bytes, ws / 1e9, nv, kb }' "$TMP/time"
 }
 
 median() { sort -n | awk '{ a[NR] = $1 } END { print a[int((NR + 1) / 2)] }'; }
 
 echo "nproc $(nproc); load average before: $(cut -d' ' -f1-3 /proc/loadavg)" >&2
-printf '| mesh | program | wall s | user s | peak RSS MiB | output MB | size / wall MB/s | write phase s | write MB/s |\n'
-printf '|---|---|---:|---:|---:|---:|---:|---:|---:|\n'
+printf '| mesh | program | wall s | user s | peak RSS MiB | peak bytes / output vertex | output MB | size / wall MB/s | write phase s | write MB/s |\n'
+printf '|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n'
 for m in $MESHES; do
     in=tests/data/meshes/$m.obj
     : >"$TMP/krpa"; : >"$TMP/osd"
@@ -56,11 +60,16 @@ for m in $MESHES; do
         r=$(cut -d' ' -f3 "$TMP/$p" | median)
         b=$(cut -d' ' -f4 "$TMP/$p" | median)
         x=$(cut -d' ' -f5 "$TMP/$p" | median)
+        kb=$(cut -d' ' -f7 "$TMP/$p" | median)
+        # The output vertices (the same refinement on both sides): krpa's --stats.
+        nv=$(cut -d' ' -f6 "$TMP/krpa" | median)
         name=$([ "$p" = krpa ] && echo "krpa subdivide" || echo "osd_subdivide (C++)")
-        awk -v m="$m" -v n="$name" -v w="$w" -v u="$u" -v r="$r" -v b="$b" -v x="$x" 'BEGIN {
+        awk -v m="$m" -v n="$name" -v w="$w" -v u="$u" -v r="$r" -v b="$b" -v x="$x" \
+            -v kb="$kb" -v nv="$nv" 'BEGIN {
             ws = (x > 0 ? sprintf("%.2f", x) : "n/a"); wr = (x > 0 ? sprintf("%.0f", b / 1e6 / x) : "n/a")
-            printf "| %s L'"$LEVEL"' | %s | %.2f | %.2f | %.0f | %.1f | %.0f | %s | %s |\n",
-                   m, n, w, u, r, b / 1e6, (w > 0 ? b / 1e6 / w : 0), ws, wr }'
+            bv = (nv > 0 ? sprintf("%.0f", kb * 1024 / nv) : "n/a")
+            printf "| %s L'"$LEVEL"' | %s | %.2f | %.2f | %.0f | %s | %.1f | %.0f | %s | %s |\n",
+                   m, n, w, u, r, bv, b / 1e6, (w > 0 ? b / 1e6 / w : 0), ws, wr }'
     done
 done
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)" >&2

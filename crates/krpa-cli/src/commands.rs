@@ -4,13 +4,13 @@ use std::path::{Path, PathBuf};
 
 use std::collections::HashSet;
 use std::io::IsTerminal;
-use std::time::Instant;
 
 use krpa_mesh::obj::ObjData;
 use krpa_render::mesh::{MeshStyle, mesh_scene};
 use krpa_render::{Camera, RenderOptions, Rgb, View};
 
 use crate::engine;
+use crate::engine::Laps;
 use crate::meshio::{Format, read_mesh, write_file, write_mesh, write_mesh_with};
 use crate::own;
 use crate::{Boundary, CliError, Creasing, LoopWeights, Scheme};
@@ -60,7 +60,7 @@ pub(crate) fn bar(large: bool, len: u64, template: &str) -> indicatif::ProgressB
 /// the scheme, the counts of the base and the last level and the nanoseconds of each phase,
 /// which add up to `total`.
 pub fn subdivide(a: &SubdivideArgs) -> Result<(), CliError> {
-    let start = Instant::now();
+    let mut laps = Laps::start();
     let out_format = Format::of(&a.output)?;
     if a.precision != krpa_mesh::Precision::Shortest && out_format != Format::Obj {
         crate::warn(format!(
@@ -76,7 +76,7 @@ pub fn subdivide(a: &SubdivideArgs) -> Result<(), CliError> {
     read_bar.set_message(a.input.display().to_string());
     let (data, _) = read_mesh(&a.input)?;
     read_bar.finish_and_clear();
-    let read_ns = nanos(start);
+    let read_ns = laps.lap();
     let name = a.input.display().to_string();
     // The last level is large (about 250k faces): bars on a terminal.
     let large = (data.face_vertices.len() as f64) * 4f64.powi(a.levels as i32 - 1) > 2.5e5;
@@ -104,10 +104,10 @@ pub fn subdivide(a: &SubdivideArgs) -> Result<(), CliError> {
                 }
             ));
         }
-        let t = Instant::now();
         let (pool, threads) = pool(a.threads)?;
-        let setup_ns = nanos(t);
         let b = bar(large, 0, "{spinner} subdividing {elapsed}");
+        // Checks, warnings and starting the workers count as building.
+        let setup_ns = laps.lap();
         let r = pool.install(|| {
             own::subdivide(
                 &data,
@@ -121,18 +121,17 @@ pub fn subdivide(a: &SubdivideArgs) -> Result<(), CliError> {
                 (a.boundary, a.creasing),
             )
         });
-        b.finish_and_clear();
         let mut r = r?;
-        r.times.build = r.times.build.saturating_add(setup_ns);
+        r.times.reconcile(setup_ns, laps.lap());
+        b.finish_and_clear();
         if data.face_texcoords.is_some() || a.fvar_mode.is_some() {
             crate::warn(format!(
                 "texture coordinates are kept by catmull-clark, loop and bilinear; {} drops them",
                 a.scheme.name()
             ));
         }
-        return finish(a, r, read_ns, out_format, threads, large, start);
+        return finish(a, r, read_ns, out_format, threads, large, laps);
     }
-    let t = Instant::now();
     let scheme = engine::kind(a.scheme)?;
     let mut options = engine::options(&data.tags, a.boundary, a.creasing);
     if let Some(w) = a.loop_weights
@@ -157,13 +156,13 @@ pub fn subdivide(a: &SubdivideArgs) -> Result<(), CliError> {
         "subdividing {bar:40} {pos}/{len} {elapsed}",
     );
     let (pool, threads) = pool(a.threads)?;
-    let setup_ns = nanos(t);
+    // Checks, warnings and starting the workers count as building.
+    let setup_ns = laps.lap();
     let result = pool.install(|| engine::subdivide(&data, &name, &job, || b.inc(1)));
-    b.finish_and_clear();
     let mut r = result?;
-    // Starting the workers counts as building.
-    r.times.build = r.times.build.saturating_add(setup_ns);
-    finish(a, r, read_ns, out_format, threads, large, start)
+    r.times.reconcile(setup_ns, laps.lap());
+    b.finish_and_clear();
+    finish(a, r, read_ns, out_format, threads, large, laps)
 }
 
 /// krpa-subdiv's parallel parts (child topology and interpolation) run on a local pool of
@@ -214,9 +213,8 @@ fn finish(
     out_format: Format,
     threads: usize,
     large: bool,
-    start: Instant,
+    mut laps: Laps,
 ) -> Result<(), CliError> {
-    let t = Instant::now();
     let b = bar(large, 0, "{spinner} writing {msg} {elapsed}");
     b.set_message(a.output.display().to_string());
     if out_format != Format::Obj && !r.data.tags.holes.is_empty() {
@@ -225,10 +223,13 @@ fn finish(
     let written = write_with(&a.output, &r.data, a.precision);
     b.finish_and_clear();
     written?;
-    let write_ns = nanos(t);
+    // Freeing the output is part of writing it (not left for after the stats line).
+    drop(std::mem::take(&mut r.data));
+    let write_ns = laps.lap();
     if a.stats {
         let tm = r.times;
-        let total = nanos(start);
+        // Every phase is a lap of one clock: they add up to the total exactly.
+        let total = laps.total();
         let counts = |c: engine::Counts| serde_json::json!({"vertices": c.vertices, "edges": c.edges, "faces": c.faces});
         let precision = match a.precision {
             krpa_mesh::Precision::F32 => "f32",
@@ -258,10 +259,6 @@ fn finish(
         eprintln!("{line}");
     }
     Ok(())
-}
-
-fn nanos(t: Instant) -> u64 {
-    u64::try_from(t.elapsed().as_nanos()).unwrap_or(u64::MAX)
 }
 
 /// Removes the faces tagged as holes (and the tag).

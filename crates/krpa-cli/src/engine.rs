@@ -113,6 +113,64 @@ pub struct Timings {
     pub assemble: u64,
 }
 
+impl Timings {
+    /// The sum of the phases.
+    pub fn sum(&self) -> u64 {
+        [
+            self.build,
+            self.refine,
+            self.interpolate,
+            self.limit,
+            self.assemble,
+        ]
+        .iter()
+        .fold(0u64, |a, &b| a.saturating_add(b))
+    }
+
+    /// Makes the phases cover a caller's laps exactly: `setup` (the caller's checks and
+    /// worker start before the call) is added to building, and whatever of `span` (the
+    /// call's own lap) the phases did not time (entering and leaving the call, the steps
+    /// between the phases) to assembling, so that `setup + span` equals [`sum`](Self::sum).
+    pub fn reconcile(&mut self, setup: u64, span: u64) {
+        self.build = self.build.saturating_add(setup);
+        let untimed = span.saturating_sub(self.sum().saturating_sub(setup));
+        self.assemble = self.assemble.saturating_add(untimed);
+    }
+}
+
+/// A stopwatch of contiguous laps: each [`lap`](Self::lap) is the time since the previous
+/// one (or the start), so the laps add up to [`total`](Self::total) exactly and no
+/// instant of the run falls between two phases.
+#[derive(Clone, Copy, Debug)]
+pub struct Laps {
+    start: Instant,
+    last: Instant,
+}
+
+impl Laps {
+    /// Starts the clock.
+    pub fn start() -> Laps {
+        let now = Instant::now();
+        Laps {
+            start: now,
+            last: now,
+        }
+    }
+
+    /// Nanoseconds since the previous lap (or the start).
+    pub fn lap(&mut self) -> u64 {
+        let now = Instant::now();
+        let d = now.duration_since(self.last);
+        self.last = now;
+        u64::try_from(d.as_nanos()).unwrap_or(u64::MAX)
+    }
+
+    /// Nanoseconds from the start to the last lap: the sum of every lap.
+    pub fn total(&self) -> u64 {
+        u64::try_from(self.last.duration_since(self.start).as_nanos()).unwrap_or(u64::MAX)
+    }
+}
+
 /// What [`subdivide`] does.
 #[derive(Clone, Copy, Debug)]
 pub struct Job {
@@ -128,8 +186,8 @@ pub struct Job {
     pub limit: bool,
     /// Bytes the whole run may use (topology of every level, positions, output text).
     pub budget: usize,
-    /// Count the edges of the last level (builds its full topology; otherwise
-    /// [`Subdivided::output`]'s `edges` is 0 unless the tags needed that topology anyway).
+    /// Count the edges of the last level (by the refiner's index arithmetic, without
+    /// building them; otherwise [`Subdivided::output`]'s `edges` is 0).
     pub count_edges: bool,
 }
 
@@ -454,30 +512,32 @@ pub fn subdivide(
         step();
     }
     let limit = if job.limit { nanos(t) } else { 0 };
-    // The full topology of the last level (edges, sharpness) only when the output needs
-    // it: for its crease and corner tags (which only exist there if the base level has
-    // some: sharpness only decays, and non-manifold features are sharp from the base) or
-    // for counting its edges.
+    // The last level's tags from its sharp features (for the quad and triangle splits
+    // computed from its parent: its edges are never built) and its faces' hole flags; its
+    // edge count by the refiner's arithmetic.
     let t = Instant::now();
-    let base_tags = level_tags(r.level(0), job);
-    let needs_full =
-        job.count_edges || !base_tags.creases.is_empty() || !base_tags.corners.is_empty();
-    let (tags, output) = if needs_full {
-        let lv = r.level(last);
-        (level_tags(lv, job), Counts::of(lv))
+    let faces = r.faces(last);
+    let holes = (0..faces.len())
+        .filter(|&f| faces.is_hole(f))
+        .map(|f| f as u32)
+        .collect();
+    // Sharpness only decays, and non-manifold features are sharp from the base: a base
+    // level with no crease or corner to carry on has none at the last level either (not
+    // looked for there: for the splits that write only faces that would build the level).
+    let base_tags = level_tags(&r.sharp_features(0), Vec::new(), job);
+    let tags = if base_tags.creases.is_empty() && base_tags.corners.is_empty() {
+        SubdivTags { holes, ..base_tags }
     } else {
-        let faces = r.faces(last);
-        let mut tags = base_tags;
-        tags.holes = (0..faces.len())
-            .filter(|&f| faces.is_hole(f))
-            .map(|f| f as u32)
-            .collect();
-        let counts = Counts {
-            vertices: r.num_vertices(last),
-            edges: 0,
-            faces: faces.len(),
-        };
-        (tags, counts)
+        level_tags(&r.sharp_features(last), holes, job)
+    };
+    let output = Counts {
+        vertices: r.num_vertices(last),
+        edges: if job.count_edges {
+            r.estimate(last).last().map_or(0, |e| e.edges)
+        } else {
+            0
+        },
+        faces: faces.len(),
     };
     // Groups, objects, materials and smoothing groups: every face takes its base face's.
     let attributes = if data.attributes.is_empty() {
@@ -545,37 +605,34 @@ pub fn normals_dropped_because(scheme: SchemeKind, limit: bool) -> String {
     }
 }
 
-/// The tags that describe level `lv` as a new base mesh.
-fn level_tags(lv: &Level, job: &Job) -> SubdivTags {
+/// The tags that describe a level as a new base mesh: its sharp features `sharp` (less
+/// what the boundary mode implies) and its hole faces `holes`.
+fn level_tags(sharp: &krpa_subdiv::SharpFeatures, holes: Vec<u32>, job: &Job) -> SubdivTags {
     let o = job.options;
     let implied_boundary = o.boundary != BoundaryInterpolation::None;
-    let creases = (0..lv.num_edges())
-        .filter(|&e| lv.edge_sharpness(e) > 0.0 && !(implied_boundary && lv.is_edge_boundary(e)))
-        .map(|e| {
-            let [v0, v1] = lv.edge_vertices(e);
-            EdgeCrease {
-                v0,
-                v1,
-                sharpness: sharpness_f64(lv.edge_sharpness(e)),
-            }
+    let creases = sharp
+        .edges
+        .iter()
+        .filter(|e| !(implied_boundary && e.boundary))
+        .map(|e| EdgeCrease {
+            v0: e.vertices[0],
+            v1: e.vertices[1],
+            sharpness: sharpness_f64(e.sharpness),
         })
         .collect();
-    let corner_implied = |v: usize| {
-        o.boundary == BoundaryInterpolation::EdgeAndCorner
-            && lv.is_vertex_boundary(v)
-            && lv.vertex_faces(v).len() == 1
+    let corner_implied = |v: &krpa_subdiv::SharpVertex| {
+        o.boundary == BoundaryInterpolation::EdgeAndCorner && v.boundary && v.num_faces == 1
     };
-    let corners = (0..lv.num_vertices())
-        .filter(|&v| lv.vertex_sharpness(v) > 0.0 && !corner_implied(v))
-        .map(|v| (v as u32, sharpness_f64(lv.vertex_sharpness(v))))
+    let corners = sharp
+        .vertices
+        .iter()
+        .filter(|v| !corner_implied(v))
+        .map(|v| (v.vertex as u32, sharpness_f64(v.sharpness)))
         .collect();
     let mut tags = SubdivTags {
         creases,
         corners,
-        holes: (0..lv.num_faces())
-            .filter(|&f| lv.is_face_hole(f))
-            .map(|f| f as u32)
-            .collect(),
+        holes,
         ..Default::default()
     };
     krpa_subdiv::options_to_tags(&o, &mut tags);

@@ -297,8 +297,11 @@ fn stats_phases_add_up_to_the_total() {
             ];
             args.extend(extra);
             args.extend([input.as_str(), "-o", o.as_str()]);
-            // Gaps between the phases are a few comparisons; on a loaded machine a run
-            // can be preempted in one, so the best of three runs is held to 90%.
+            // The phases are laps of one clock, so they add up to the total exactly however
+            // loaded the machine is (a phase left out, or timed by a clock of its own with
+            // gaps around it, breaks the equality). The total is the command's own time:
+            // within the process's wall time, and most of it (process start and exit are
+            // outside it); under load only the best of three runs is held to that.
             let mut best = 0.0f64;
             for _ in 0..3 {
                 let t = Instant::now();
@@ -321,17 +324,17 @@ fn stats_phases_add_up_to_the_total() {
                     .map(|k| ns[k].as_u64().unwrap_or_else(|| panic!("ns.{k}: {j}")))
                     .sum();
                 let total = ns["total"].as_u64().expect("total");
-                assert!(sum <= total, "{scheme} {ext}: {sum} > {total}: {j}");
+                assert_eq!(sum, total, "{scheme} {ext}: {j}");
                 assert!(total <= wall, "{scheme} {ext}: {total} > {wall}");
                 for k in ["read", "refine", "write"] {
                     assert!(ns[k].as_u64() > Some(0), "{k}: {j}");
                 }
                 assert!(j["output"]["edges"].as_u64() > Some(0), "{j}");
-                best = best.max(sum as f64 / total as f64);
+                best = best.max(total as f64 / wall as f64);
             }
             assert!(
-                best >= 0.9,
-                "{scheme} {ext}: phases cover {best} of the total"
+                best >= 0.5,
+                "{scheme} {ext}: the command's total is {best} of the process's wall time"
             );
         }
     }

@@ -110,6 +110,7 @@ pub use primvar::{Primvar, PrimvarRefiner};
 pub use refine::{
     DEFAULT_MEMORY_BUDGET, Faces, LevelEstimate, Refinement, Refiner, VertexOrder, refine,
 };
+pub use sharpness::{SharpEdge, SharpFeatures, SharpVertex};
 pub use sqrt3::{sqrt3, sqrt3_limit, sqrt3_with_budget};
 pub use stencil::StencilTable;
 #[cfg(feature = "patch")]

@@ -147,3 +147,150 @@ pub(crate) fn subdivide_sharpness(
         None => c.compute_rules(crease),
     }
 }
+
+/// A sharp edge of a level (positive sharpness), as [`Refiner::sharp_features`] lists it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SharpEdge {
+    /// The edge's index in its level.
+    pub edge: usize,
+    /// Its vertices, in the order of [`Level::edge_vertices`].
+    pub vertices: [u32; 2],
+    /// Its sharpness ([`Level::edge_sharpness`]; `+inf` or from 10 up is infinitely sharp).
+    pub sharpness: f32,
+    /// Whether it is a boundary edge ([`Level::is_edge_boundary`]).
+    pub boundary: bool,
+}
+
+/// A sharp vertex of a level (positive sharpness), as [`Refiner::sharp_features`] lists
+/// it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SharpVertex {
+    /// The vertex's index in its level.
+    pub vertex: usize,
+    /// Its sharpness ([`Level::vertex_sharpness`]).
+    pub sharpness: f32,
+    /// Whether it is a boundary vertex ([`Level::is_vertex_boundary`]).
+    pub boundary: bool,
+    /// How many faces it is in (`Level::vertex_faces(v).len()`).
+    pub num_faces: usize,
+}
+
+/// The sharp edges and vertices of a level, each list in index order
+/// ([`Refiner::sharp_features`]).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SharpFeatures {
+    /// Every edge of positive sharpness, by increasing edge index.
+    pub edges: Vec<SharpEdge>,
+    /// Every vertex of positive sharpness, by increasing vertex index.
+    pub vertices: Vec<SharpVertex>,
+}
+
+impl SharpFeatures {
+    /// The sharp features of a level with all its relations.
+    fn of_level(l: &Level) -> Self {
+        let edges = (0..l.num_edges())
+            .filter(|&e| l.edge_sharpness[e] > 0.0)
+            .map(|e| SharpEdge {
+                edge: e,
+                vertices: l.edge_verts[e],
+                sharpness: l.edge_sharpness[e],
+                boundary: l.is_edge_boundary(e),
+            })
+            .collect();
+        let vertices = (0..l.num_vertices())
+            .filter(|&v| l.vert_sharpness[v] > 0.0)
+            .map(|v| SharpVertex {
+                vertex: v,
+                sharpness: l.vert_sharpness[v],
+                boundary: l.is_vertex_boundary(v),
+                num_faces: l.vertex_faces(v).len(),
+            })
+            .collect();
+        SharpFeatures { edges, vertices }
+    }
+
+    /// The sharp features of the child of `p` under `r` for the quad and triangle splits,
+    /// from the parent alone: what [`subdivide_sharpness`] gives the child's edges (the two
+    /// halves of each sharp parent edge, `[edge point, child of the end]` as both splits
+    /// number them) and vertices (the children of the parent's vertices); a half keeps its
+    /// parent edge's boundary flag and a vertex child its parent's faces count (one child
+    /// face per parent face at the vertex).
+    fn of_child(p: &Level, r: &Refinement, crease: &Crease) -> Self {
+        let mut edges = Vec::new();
+        let mut around = Vec::new();
+        for (e, ev) in p.edge_verts.iter().enumerate() {
+            let s = p.edge_sharpness[e];
+            if s <= 0.0 {
+                continue;
+            }
+            let halves = r.edge_child_edges(e);
+            let m = r.edge_child_vertex(e) as u32;
+            let boundary = p.is_edge_boundary(e);
+            for k in 0..2 {
+                let v = ev[k] as usize;
+                let cs = half_sharpness(p, crease, s, v, &mut around);
+                if cs > 0.0 {
+                    edges.push(SharpEdge {
+                        edge: halves[k],
+                        vertices: [m, r.vertex_child_vertex(v) as u32],
+                        sharpness: cs,
+                        boundary,
+                    });
+                }
+            }
+        }
+        edges.sort_unstable_by_key(|x| x.edge);
+        let mut vertices: Vec<SharpVertex> = (0..p.num_vertices())
+            .filter_map(|v| {
+                let cs = crease.subdivide_vertex(p.vert_sharpness[v]);
+                (cs > 0.0).then(|| SharpVertex {
+                    vertex: r.vertex_child_vertex(v),
+                    sharpness: cs,
+                    boundary: p.is_vertex_boundary(v),
+                    num_faces: p.vertex_faces(v).len(),
+                })
+            })
+            .collect();
+        vertices.sort_unstable_by_key(|x| x.vertex);
+        SharpFeatures { edges, vertices }
+    }
+}
+
+impl crate::Refiner {
+    /// The sharp edges and vertices of level `i` (its creases and corners, with the
+    /// boundary and non-manifold sharpening of the base level and the decay of every step),
+    /// each list in index order: the same as reading [`Level::edge_sharpness`] and
+    /// [`Level::vertex_sharpness`] of [`level(i)`](crate::Refiner::level), but for the
+    /// newest level of the quad and triangle splits (Catmull-Clark, Loop, bilinear) computed
+    /// from its parent (`Vtr::Refinement::subdivideEdgeSharpness` /
+    /// `subdivideVertexSharpness`), without building that level's edges: what a writer of
+    /// the last level's crease tags needs, in O(sharp features + parent edges) time. Panics
+    /// if `i >= num_levels()`, as [`level`](crate::Refiner::level).
+    ///
+    /// ```
+    /// use krpa_subdiv::*; use krpa_scheme::*;
+    /// // Two quads side by side, their shared edge a crease of sharpness 2: after one
+    /// // step its two halves have sharpness 1 (uniform decay).
+    /// let d = TopologyDescriptor::new(6, &[4, 4], &[0, 1, 4, 3, 1, 2, 5, 4])
+    ///     .with_creases(&[[1, 4]], &[2.0]);
+    /// let mut r = Refiner::new(SchemeKind::CatmullClark, Options::default(), &d).unwrap();
+    /// r.refine_uniform(1).unwrap();
+    /// let f = r.sharp_features(1);
+    /// let inner: Vec<f32> = f.edges.iter().filter(|e| !e.boundary).map(|e| e.sharpness).collect();
+    /// assert_eq!(inner, [1.0, 1.0]);
+    /// let l = r.level(1);
+    /// for e in &f.edges {
+    ///     assert_eq!(l.edge_vertices(e.edge), e.vertices);
+    ///     assert_eq!(l.edge_sharpness(e.edge), e.sharpness);
+    /// }
+    /// ```
+    pub fn sharp_features(&self, i: usize) -> SharpFeatures {
+        if i > 0 && i + 1 == self.num_levels() {
+            let r = self.refinement(i - 1);
+            if crate::split::indexed(r.split()).is_some() {
+                return SharpFeatures::of_child(self.level(i - 1), r, &Crease::new(self.options()));
+            }
+        }
+        SharpFeatures::of_level(self.level(i))
+    }
+}
