@@ -400,7 +400,9 @@ impl SchemeKind {
     /// ternary cubic B-spline rule in even ones; see
     /// [`CurveRule::TernaryCubicBSpline`](crate::CurveRule::TernaryCubicBSpline)), and the
     /// modified butterfly and Kobbelt's quad scheme with the four-point rule along creases
-    /// ([`CurveRule::FourPoint`](crate::CurveRule::FourPoint)).
+    /// ([`CurveRule::FourPoint`](crate::CurveRule::FourPoint)), Doo-Sabin and mid-edge with
+    /// Chaikin's rule ([`CurveRule::QuadraticBSpline`](crate::CurveRule::QuadraticBSpline)).
+    /// Interpolating sqrt(3) takes none yet.
     ///
     /// ```
     /// use krpa_scheme::SchemeKind;
@@ -408,10 +410,16 @@ impl SchemeKind {
     /// assert!(SchemeKind::Sqrt3.supports_creases());
     /// assert!(SchemeKind::Butterfly.supports_creases());
     /// assert!(SchemeKind::Kobbelt.supports_creases());
-    /// assert!(!SchemeKind::DooSabin.supports_creases());
+    /// assert!(SchemeKind::DooSabin.supports_creases());
+    /// assert!(SchemeKind::MidEdge.supports_creases());
+    /// assert!(!SchemeKind::InterpolatingSqrt3.supports_creases());
     /// ```
     pub fn supports_creases(self) -> bool {
-        self.is_opensubdiv() || matches!(self, Self::Sqrt3 | Self::Butterfly | Self::Kobbelt)
+        self.is_opensubdiv()
+            || matches!(
+                self,
+                Self::Sqrt3 | Self::Butterfly | Self::Kobbelt | Self::DooSabin | Self::MidEdge
+            )
     }
     /// The size of the neighbourhood that influences a point: 0 for bilinear, 1 otherwise.
     /// With boundary interpolation `None`, faces on the boundary become holes only when it

@@ -216,7 +216,8 @@ fn sqrt3_terms(
 }
 
 /// The dual schemes: each face's limit point, [`DooSabin::face_limit_weights`] /
-/// [`MidEdge::face_limit_weights`] (the centroid) and the first harmonic of its corners.
+/// [`MidEdge::face_limit_weights`] (the centroid) and the first harmonic of its corners;
+/// no rule at a face beside a tag (`split::dual::face_is_smooth`).
 fn face_terms(
     scheme: SchemeKind,
     l: &Level,
@@ -229,7 +230,19 @@ fn face_terms(
         tan2: Vec::new(),
     };
     let (mut w, mut c, mut s) = (Vec::new(), Vec::new(), Vec::new());
+    let tagged = crate::split::dual::has_tags(l);
     for face in 0..l.num_faces() {
+        if tagged && !crate::split::dual::face_is_smooth(l, scheme, face) {
+            f(
+                face,
+                Err(NoRule {
+                    what: "position",
+                    reason: "a dual-scheme face at a crease, semi-sharp edge or sharp vertex \
+                             (its child is not made from its own corners alone)",
+                }),
+            );
+            continue;
+        }
         clear(&mut t);
         let fv = l.face_vertices(face);
         let n = fv.len();

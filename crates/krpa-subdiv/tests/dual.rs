@@ -229,11 +229,13 @@ fn errors_name_the_element() {
             face: 1
         }
     );
-    let d = TopologyDescriptor::new(4, &[4], &[0, 1, 2, 3]).with_corners(&[0], &[1.0]);
+    // A corner tag is accepted (creases are on the engine); on a boundary vertex it
+    // changes nothing (boundary vertices make no faces).
+    let plain = TopologyDescriptor::new(4, &[4], &[0, 1, 2, 3]);
+    let d = plain.with_corners(&[0], &[1.0]);
+    let p: Vec<[f64; 3]> = (0..4).map(|i| [i as f64, (i * i) as f64, 0.0]).collect();
     assert_eq!(
-        doo_sabin(&d, &[[0.0; 3]; 4], 1).unwrap_err(),
-        SubdivError::TagsNotSupported {
-            scheme: "Doo-Sabin"
-        }
+        doo_sabin(&d, &p, 2).unwrap()[2].points,
+        doo_sabin(&plain, &p, 2).unwrap()[2].points
     );
 }

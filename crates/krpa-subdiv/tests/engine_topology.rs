@@ -180,11 +180,7 @@ fn splits_and_capabilities() {
         assert_eq!(k.split(), s, "{k:?}");
         assert_eq!(
             k.supports_creases(),
-            k.is_opensubdiv()
-                || matches!(
-                    k,
-                    SchemeKind::Sqrt3 | SchemeKind::Butterfly | SchemeKind::Kobbelt
-                ),
+            k != SchemeKind::InterpolatingSqrt3,
             "{k:?}"
         );
     }
@@ -230,9 +226,15 @@ fn undefined_rules_are_typed_errors() {
         matches!(e, SubdivError::NonManifoldEdge { from: 0, to: 1, .. }),
         "{e:?}"
     );
-    let creased = quad.with_creases(&[[0, 1]], &[2.0]);
-    let e = Refiner::new(SchemeKind::MidEdge, Options::default(), &creased).unwrap_err();
-    assert_eq!(e, SubdivError::TagsNotSupported { scheme: "mid-edge" });
+    // Interpolating sqrt(3) has no crease rules yet.
+    let creased = tri.with_creases(&[[0, 1]], &[2.0]);
+    let e = Refiner::new(SchemeKind::InterpolatingSqrt3, Options::default(), &creased).unwrap_err();
+    assert_eq!(
+        e,
+        SubdivError::TagsNotSupported {
+            scheme: SchemeKind::InterpolatingSqrt3.name()
+        }
+    );
     // Boundary mode none makes holes of the faces at a boundary, which the newer schemes'
     // weights do not skip: refused on an open mesh, accepted on a closed one.
     let none = Options {

@@ -137,12 +137,8 @@ fn own_schemes_check_tags_as_the_refiner_does() {
         ),
         "{e}"
     );
-    // Kobbelt has crease rules: a semi-sharp crease refines. Doo-Sabin has none yet.
+    // Kobbelt, Doo-Sabin and mid-edge have crease rules: a semi-sharp crease refines.
     assert!(kobbelt(&d.with_creases(&[[0, 1]], &[0.5]), &p, 1).is_ok());
-    assert_eq!(
-        doo_sabin(&d.with_creases(&[[0, 1]], &[0.5]), &p, 1).unwrap_err(),
-        SubdivError::TagsNotSupported {
-            scheme: "Doo-Sabin"
-        }
-    );
+    assert!(doo_sabin(&d.with_creases(&[[0, 1]], &[0.5]), &p, 1).is_ok());
+    assert!(mid_edge(&d.with_creases(&[[0, 1]], &[0.5]), &p, 1).is_ok());
 }

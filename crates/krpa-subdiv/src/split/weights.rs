@@ -814,8 +814,12 @@ pub(crate) fn interpolating_sqrt3(p: &Level) -> WeightTable {
     t
 }
 
-/// Doo and Sabin's corner points (a child vertex per parent corner).
+/// Doo and Sabin's corner points (a child vertex per parent corner); with tags, the child
+/// vertices of [`super::dual::Plan`] ([`dual_creased`]).
 pub(crate) fn doo_sabin(p: &Level) -> WeightTable {
+    if super::dual::has_tags(p) {
+        return dual_creased(p, krpa_scheme::SchemeKind::DooSabin);
+    }
     let mut t = WeightTable {
         offsets: vec![0],
         ..WeightTable::default()
@@ -875,8 +879,12 @@ fn harmonic_corners(vs: &[u32], t: &mut WeightTable) {
     }
 }
 
-/// The mid-edge points (a child vertex per parent edge).
+/// The mid-edge points (a child vertex per parent edge); with tags, the child vertices of
+/// [`super::dual::Plan`] ([`dual_creased`]).
 pub(crate) fn mid_edge(p: &Level) -> WeightTable {
+    if super::dual::has_tags(p) {
+        return dual_creased(p, krpa_scheme::SchemeKind::MidEdge);
+    }
     let mut t = WeightTable {
         offsets: vec![0],
         ..WeightTable::default()
@@ -886,6 +894,112 @@ pub(crate) fn mid_edge(p: &Level) -> WeightTable {
         let (f0, c0, _) = edge_corners(p, e);
         let (a, b) = (p.face_verts[c0], p.face_verts[next_corner(p, f0, c0)]);
         t.push(&[(a, wa), (b, wb)]);
+    }
+    t
+}
+
+/// The weights of a dual step from a level with tags, child vertex by child vertex of
+/// [`super::dual::Plan`]: a crease point by Chaikin's rule
+/// ([`CurveRule::QuadraticBSpline`]: `3/4` of its near end, `1/4` of its far end), a corner
+/// vertex kept, a mid-edge point [`MidEdge::EDGE`], a Doo-Sabin corner point
+/// [`DooSabin::corner_weights`] (faces above [`HARMONIC_FROM`] corners through their
+/// harmonic sums, shared by the face's rows). A semi-sharp feature (sharpness `s` in
+/// `(0, 1)`, OpenSubdiv's blend [`semi_sharp_blend`]) pulls a Doo-Sabin corner point beside
+/// it towards its sharp position: an interior edge at the corner towards the edge's
+/// Chaikin point near the corner, an interior vertex towards the vertex, each by `s / m`
+/// for the corner's `m` such features. (A mid-edge point is the mean of its edge's two
+/// Chaikin points, so a semi-sharp edge moves no mid-edge point.)
+fn dual_creased(p: &Level, scheme: krpa_scheme::SchemeKind) -> WeightTable {
+    use super::dual::{Plan, Point, is_interior};
+    let plan = Plan::new(p, scheme);
+    let mut t = WeightTable {
+        offsets: vec![0],
+        ..WeightTable::default()
+    };
+    t.aux.base = p.num_vertices() as u32;
+    let mut aux_room = (u32::MAX - t.aux.base) as usize;
+    // Per face: its first auxiliary value (the harmonic sums), made when first needed.
+    let mut face_aux = vec![u32::MAX; p.num_faces()];
+    let chaikin = CurveRule::QuadraticBSpline.masks()[0].weights;
+    let (mut weights, mut terms, mut targets) = (Vec::new(), Vec::<(u32, f64)>::new(), Vec::new());
+    for x in &plan.points {
+        terms.clear();
+        match *x {
+            Point::Near { near, far } => {
+                terms.extend_from_slice(&[(near, chaikin[0]), (far, chaikin[1])]);
+            }
+            Point::Vertex(v) => terms.push((v, 1.0)), // not a weight: a corner is kept
+            Point::Middle(e) => {
+                let [wa, wb] = MidEdge::EDGE;
+                let (f0, c0, _) = edge_corners(p, e as usize);
+                let (a, b) = (p.face_verts[c0], p.face_verts[next_corner(p, f0, c0)]);
+                terms.extend_from_slice(&[(a, wa), (b, wb)]);
+            }
+            Point::Corner { face, local } => {
+                let f = face as usize;
+                let vs = p.face_vertices(f);
+                let (n, j) = (vs.len(), local as usize);
+                if n > HARMONIC_FROM && (face_aux[f] != u32::MAX || aux_room >= 3) {
+                    if face_aux[f] == u32::MAX {
+                        aux_room -= 3;
+                        let trig: Vec<(f64, f64)> =
+                            (0..n).map(|i| DooSabin::harmonic(n, i)).collect();
+                        // not a weight: a plain sum
+                        face_aux[f] = t.aux.push(vs.iter().map(|&v| (v, 1.0)));
+                        t.aux
+                            .push(vs.iter().zip(&trig).map(|(&v, &(cos, _))| (v, cos)));
+                        t.aux
+                            .push(vs.iter().zip(&trig).map(|(&v, &(_, sin))| (v, sin)));
+                    }
+                    let [own, mean, harmonic] = DooSabin::corner_harmonics(n);
+                    let (cos, sin) = DooSabin::harmonic(n, j);
+                    let a = face_aux[f];
+                    terms.extend_from_slice(&[
+                        (vs[j], own),
+                        (a, mean),
+                        (a + 1, harmonic * cos),
+                        (a + 2, harmonic * sin),
+                    ]);
+                } else {
+                    DooSabin::corner_weights(n, &mut weights);
+                    terms.extend((0..n).map(|i| (vs[(j + i) % n], weights[i])));
+                }
+                // Semi-sharp features at the corner.
+                let v = vs[j];
+                let (ei, eo) = {
+                    let fe = p.face_edges(f);
+                    (fe[(j + n - 1) % n], fe[j])
+                };
+                targets.clear();
+                for e in [ei, eo] {
+                    let s = p.edge_sharpness[e as usize];
+                    if s > 0.0 && range(&p.edge_face_offsets, e as usize).len() == 2 {
+                        let w = other_end(p, e, v);
+                        targets.push((semi_sharp_blend(s), [(v, chaikin[0]), (w, chaikin[1])]));
+                    }
+                }
+                let sv = p.vert_sharpness[v as usize];
+                if sv > 0.0 && is_interior(p, v as usize) {
+                    // not a weight: the vertex itself, as a two-term row
+                    targets.push((semi_sharp_blend(sv), [(v, 1.0), (v, 0.0)]));
+                }
+                if !targets.is_empty() {
+                    // not a weight: the mean over the corner's semi-sharp features
+                    let share = 1.0 / targets.len() as f64;
+                    let total: f64 = targets.iter().map(|&(b, _)| b * share).sum();
+                    for term in terms.iter_mut() {
+                        term.1 *= 1.0 - total; // not a weight: the blend's complement
+                    }
+                    for &(b, row) in &targets {
+                        terms.extend(row.iter().map(|&(q, w)| (q, w * b * share)));
+                    }
+                }
+            }
+        }
+        t.push(&terms);
+    }
+    if t.aux.offsets.is_empty() {
+        t.aux.base = 0;
     }
     t
 }
