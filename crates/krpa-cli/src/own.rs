@@ -1,7 +1,8 @@
 //! The six schemes beyond OpenSubdiv's (sqrt(3), Doo-Sabin, modified butterfly, mid-edge,
 //! Kobbelt, interpolating sqrt(3)), refined by krpa-subdiv's engine (`Refiner` and
 //! `PrimvarRefiner`, in parallel on the `--threads` pool): creases and corners for sqrt(3),
-//! butterfly and kobbelt (the schemes whose `SchemeKind::supports_creases`), no holes or
+//! butterfly, kobbelt, Doo-Sabin and mid-edge (the schemes whose
+//! `SchemeKind::supports_creases`), no holes or
 //! boundary modes beyond edge-only; limit positions (the library's) for the primal schemes,
 //! not for the dual ones.
 
@@ -72,7 +73,7 @@ fn nanos(t: Instant) -> u64 {
 
 /// Refines `data` (named `name`) `levels` times with `scheme`. For the schemes with crease
 /// rules ([`SchemeKind::supports_creases`](krpa_scheme::SchemeKind::supports_creases):
-/// sqrt3, butterfly and kobbelt) the file's crease and corner tags and its crease method go
+/// sqrt3, butterfly, kobbelt, doo-sabin and mid-edge) the file's crease and corner tags and its crease method go
 /// to the refiner (`flags`, `--boundary` and `--creasing`, over the file's tags; boundary
 /// mode `none` is not built for them and falls back to edge-only with a warning), and the
 /// result carries the decayed tags; the other schemes ignore creases and corners with a

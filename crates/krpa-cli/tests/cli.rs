@@ -385,8 +385,8 @@ fn what_is_not_built_yet_exits_4_after_checking_input() {
 /// kobbelt, sqrt3, doo-sabin, butterfly and mid-edge through the binary on two threads: the
 /// written OBJ equals krpa-subdiv's engine (`Refiner` and `PrimvarRefiner`) on the same input
 /// (order included; the engine's points equal the schemes' own functions in krpa-subdiv's
-/// tests/engine_topology.rs), stats count the base and the last level and the threads, crease
-/// tags are ignored with one warning.
+/// tests/engine_topology.rs), stats count the base and the last level and the threads; crease
+/// tags of a scheme without crease rules (interpolating sqrt(3)) are ignored with one warning.
 #[test]
 fn own_split_schemes_equal_the_library() {
     let dir = tempfile::tempdir().expect("tempdir");
@@ -485,15 +485,16 @@ fn own_split_schemes_equal_the_library() {
         checked += 1;
     }
     assert_eq!(checked, 8);
-    // Crease tags: one warning, then the same result as without them.
+    // Crease tags where the scheme has no crease rules (interpolating sqrt(3)): one
+    // warning, then the same result as without them.
     let out = dir.path().join("creased.obj");
     let o = krpa(&[
         "subdivide",
         "--scheme",
-        "doo-sabin",
+        "interpolating-sqrt3",
         "--levels",
         "1",
-        &data("osd-shapes/catmark_cube_creases1.obj"),
+        &data("osd-shapes/loop_cube_creases1.obj"),
         "-o",
         out.to_str().expect("path"),
     ]);

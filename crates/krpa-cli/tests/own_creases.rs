@@ -1,4 +1,4 @@
-//! `krpa subdivide --scheme sqrt3` takes crease and corner tags (issue 13): the written OBJ
+//! `krpa subdivide --scheme sqrt3|doo-sabin|mid-edge` takes crease and corner tags (issue 13): the written OBJ
 //! equals krpa-subdiv's engine on the same tagged input (order included), on two threads,
 //! with the decayed creases written back; no "tags are ignored" warning.
 
@@ -27,22 +27,20 @@ fn parse(path: &Path) -> krpa_mesh::obj::ObjData {
     krpa_mesh::obj::parse_obj_bytes(&bytes, &path.display().to_string()).expect("parse")
 }
 
-#[test]
-fn sqrt3_takes_crease_and_corner_tags() {
+/// `krpa subdivide --scheme scheme --levels levels --threads 2` on each of `shapes` equals
+/// the engine on the same tagged input, the tags change the topology, and the written
+/// creases are the last level's sharp edges.
+fn takes_tags(scheme: &str, kind: SchemeKind, shapes: &[&str], levels: usize) {
     let dir = tempfile::tempdir().expect("tempdir");
-    for shape in [
-        "loop_cube_creases1",
-        "loop_icos_semisharp",
-        "loop_cubes_infsharp",
-    ] {
+    for &shape in shapes {
         let input = data(&format!("osd-shapes/{shape}.obj"));
         let out = dir.path().join(format!("{shape}.obj"));
         let o = krpa(&[
             "subdivide",
             "--scheme",
-            "sqrt3",
+            scheme,
             "--levels",
-            "3",
+            &levels.to_string(),
             "--threads",
             "2",
             &input,
@@ -63,32 +61,47 @@ fn sqrt3_takes_crease_and_corner_tags() {
             TopologyDescriptor::new(base.positions.len(), &base.face_sizes, &base.face_vertices)
                 .with_creases(&creases, &cs)
                 .with_corners(&corners, &vs);
-        let mut r = Refiner::new(SchemeKind::Sqrt3, Options::default(), &d).expect("defined");
-        r.refine_uniform(3).expect("refines");
+        let mut r = Refiner::new(kind, Options::default(), &d).expect("defined");
+        r.refine_uniform(levels).expect("refines");
         let points = PrimvarRefiner::new(&r)
             .interpolate_all(&base.positions)
             .expect("interpolates");
         let got = parse(&out);
-        let faces = r.faces(3);
+        let faces = r.faces(levels);
         assert_eq!(got.face_vertices, faces.vertices(), "{shape}");
-        compare_points(&got.positions, &points[3], 1e-12, None).expect("same points");
+        compare_points(&got.positions, &points[levels], 1e-12, None).expect("same points");
         // The tags differ from the untagged result, and the remaining creases are written.
         let plain =
             TopologyDescriptor::new(base.positions.len(), &base.face_sizes, &base.face_vertices);
-        let mut u = Refiner::new(SchemeKind::Sqrt3, Options::default(), &plain).expect("defined");
-        u.refine_uniform(3).expect("refines");
+        let mut u = Refiner::new(kind, Options::default(), &plain).expect("defined");
+        u.refine_uniform(levels).expect("refines");
         assert_ne!(
-            u.faces(3).vertices(),
+            u.faces(levels).vertices(),
             faces.vertices(),
             "{shape}: the creases change the topology"
         );
-        let lv = r.level(3);
+        let lv = r.level(levels);
         let sharp = (0..lv.num_edges())
             .filter(|&e| lv.edge_sharpness(e) > 0.0 && !lv.is_edge_boundary(e))
             .count();
         assert_eq!(got.tags.creases.len(), sharp, "{shape}");
         assert!(got.tags.interpolate_boundary.is_none(), "{shape}");
     }
+}
+
+#[test]
+fn sqrt3_takes_crease_and_corner_tags() {
+    takes_tags(
+        "sqrt3",
+        SchemeKind::Sqrt3,
+        &[
+            "loop_cube_creases1",
+            "loop_icos_semisharp",
+            "loop_cubes_infsharp",
+        ],
+        3,
+    );
+    let dir = tempfile::tempdir().expect("tempdir");
     // --limit at an odd level of a creased mesh: the interior vertices of the faces along
     // a crease have no limit rule before the trisecting step (bad input naming the vertex,
     // exit 3), nothing written.
@@ -108,4 +121,17 @@ fn sqrt3_takes_crease_and_corner_tags() {
     assert_eq!(o.status.code(), Some(3), "{e}");
     assert!(e.contains("no limit position at vertex"), "{e}");
     assert!(!out.exists());
+}
+
+/// Doo-Sabin and mid-edge take crease and corner tags (Chaikin's rule along creases).
+#[test]
+fn dual_schemes_take_crease_and_corner_tags() {
+    let shapes = [
+        "catmark_cube_creases1",
+        "catmark_cube_corner3",
+        "catmark_cubes_semisharp",
+        "catmark_tent_creases0",
+    ];
+    takes_tags("doo-sabin", SchemeKind::DooSabin, &shapes, 2);
+    takes_tags("mid-edge", SchemeKind::MidEdge, &shapes, 2);
 }

@@ -20,6 +20,15 @@ use crate::{Primvar, SubdivError, TopologyDescriptor};
 /// face-vertex list. On a closed mesh the child has `V + E + F` faces and every vertex has
 /// valence 4.
 ///
+/// Creases and corners (the descriptor's tags, OpenSubdiv's sharpness): an interior edge
+/// of sharpness at least 1 refines by Chaikin's rule, its two faces sharing its points
+/// `3/4 a + 1/4 b` and `1/4 a + 3/4 b` (the corners beside it merge), so a crease chain
+/// becomes Chaikin points ([`CurveRule::QuadraticBSpline`](krpa_scheme::CurveRule::QuadraticBSpline)) of
+/// the chain; a sharp vertex (or one with three or more crease edges) keeps a point at its
+/// position; sharpness decays by one per step and a sharpness in `(0, 1)` blends the corner
+/// points beside it towards the sharp ones (OpenSubdiv's blend). The topology is described
+/// in the engine's dual split. Sharpness 0 is the untagged result.
+///
 /// Boundaries: no extra rule and no faces for boundary edges and vertices, so the boundary
 /// of the child runs through the corner points of the boundary faces (CGAL's
 /// `DooSabin_subdivision` does the same; Doo and Sabin's paper treats closed meshes only).
@@ -28,7 +37,8 @@ use crate::{Primvar, SubdivError, TopologyDescriptor};
 /// # Errors
 /// [`SubdivError`] for non-manifold or inconsistently oriented meshes, faces of fewer than
 /// three vertices or repeating a vertex, interior vertices of valence 2 (which would give a
-/// face of two vertices; CGAL makes that 2-gon), tags, or a point count that is not the
+/// face of two vertices; CGAL makes that 2-gon), hole tags, NaN or negative sharpness, or a
+/// point count that is not the
 /// vertex count;
 /// [`SubdivError::MemoryBudget`](crate::SubdivError::MemoryBudget) when a level would need more than
 /// [`DEFAULT_MEMORY_BUDGET`](crate::DEFAULT_MEMORY_BUDGET) bytes of topology (or `levels`
@@ -44,6 +54,16 @@ use crate::{Primvar, SubdivError, TopologyDescriptor};
 /// let l = doo_sabin(&TopologyDescriptor::new(8, &[4; 6], &fv), &p, 1).unwrap();
 /// assert_eq!((l[1].num_vertices(), l[1].num_faces()), (24, 26));
 /// assert_eq!(l[1].points[0], [0.25, 0.25, 0.0]);
+/// // Edge (0, 1) infinitely sharp: its Chaikin points are child vertices, each shared by the
+/// // edge's two faces, and the edge's quad is gone.
+/// let d = TopologyDescriptor::new(8, &[4; 6], &fv).with_creases(&[[0, 1]], &[10.0]);
+/// let c = doo_sabin(&d, &p, 1).unwrap();
+/// let at = |q: [f64; 3]| c[1].points.iter().position(|&x| x == q).unwrap() as u32;
+/// let (a, b) = (at([0.25, 0.0, 0.0]), at([0.75, 0.0, 0.0]));
+/// let sharing = (0..c[1].num_faces())
+///     .filter(|&f| c[1].face(f).contains(&a) && c[1].face(f).contains(&b))
+///     .count();
+/// assert_eq!(sharing, 2);
 /// ```
 pub fn doo_sabin<P: Primvar>(
     base_mesh: &TopologyDescriptor<'_>,
@@ -88,6 +108,13 @@ pub fn doo_sabin_with_budget<P: Primvar>(
 /// edges. Vertex `e` of the child is edge `e` of the parent (edges numbered in the order in
 /// which the faces first use them). After one step every vertex of a closed mesh has valence
 /// 4; on a regular quad grid the limit is the four-direction (Zwart-Powell) box spline.
+///
+/// Creases and corners: an interior edge of sharpness at least 1 gives two child vertices,
+/// its Chaikin points, instead of its midpoint, so a crease chain refines by Chaikin's rule
+/// ([`CurveRule::QuadraticBSpline`](krpa_scheme::CurveRule::QuadraticBSpline)); a sharp
+/// vertex (or one with three or more crease edges) keeps a point at its position, its
+/// face fanned around it; sharpness decays by one per step; a sharpness in `(0, 1)` moves
+/// nothing (a midpoint is the mean of the edge's two Chaikin points).
 ///
 /// Boundaries: boundary edges give vertices, boundary vertices no face (as OpenMesh's
 /// `MidpointT`). Isolated vertices disappear.
