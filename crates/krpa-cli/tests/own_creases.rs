@@ -128,7 +128,7 @@ fn sqrt3_takes_crease_and_corner_tags() {
 fn dual_schemes_take_crease_and_corner_tags() {
     let shapes = [
         "catmark_cube_creases1",
-        "catmark_cube_corner3",
+        "catmark_cube_creases2",
         "catmark_cubes_semisharp",
         "catmark_tent_creases0",
     ];
