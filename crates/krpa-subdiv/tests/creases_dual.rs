@@ -7,6 +7,8 @@
 //! corner keeps its position and ends the chains through it; semi-sharp edges blend the
 //! smooth and sharp points by OpenSubdiv's rule and decay by one per step.
 
+#![allow(clippy::needless_range_loop)]
+
 mod common;
 
 use krpa_core::Euclidean;
@@ -111,15 +113,14 @@ fn sharp_chains(level: &Level) -> (Vec<Vec<u32>>, Vec<Vec<u32>>) {
         }
     }
     for v in 0..n as u32 {
-        if degree[v as usize] == 2 {
-            if let Some(w) = sharp_neighbours(level, v)
+        if degree[v as usize] == 2
+            && let Some(w) = sharp_neighbours(level, v)
                 .into_iter()
                 .find(|&w| !used.contains(&key(v, w)))
-            {
-                let mut c = walk(v, w, &mut used);
-                c.pop();
-                closed.push(c);
-            }
+        {
+            let mut c = walk(v, w, &mut used);
+            c.pop();
+            closed.push(c);
         }
     }
     (closed, open)
@@ -262,8 +263,7 @@ fn semi_sharp_blend_and_decay() {
     let plain = TopologyDescriptor::new(pos.len(), &sizes, &fv);
     let (r0, smooth) = refine(SchemeKind::DooSabin, &plain, &pos, 1);
     let l0 = r0.level(0);
-    let on_chain =
-        |a: u32, b: u32| a < 6 && b < 6 && (a + 1) % 6 == b || b < 6 && a < 6 && (b + 1) % 6 == a;
+    let on_chain = |a: u32, b: u32| a < 6 && b < 6 && ((a + 1) % 6 == b || (b + 1) % 6 == a);
     for s in [0.25f32, 0.5, 0.75] {
         let cs = vec![s; creases.len()];
         let d = plain.with_creases(&creases, &cs);
