@@ -928,6 +928,11 @@ fn full_child(input: &split::StepInput<'_>, reuse: Option<(Vec<u32>, Vec<Rule>)>
 /// The full level of a tail made by a split that writes only faces: its relations derived
 /// from the faces as for a base level.
 fn child_from_tail(input: &split::StepInput<'_>, t: &Tail) -> Level {
+    if let Some(l) =
+        split::of(input.refinement.split).level_from_faces(input, &t.verts, t.num_vertices)
+    {
+        return l;
+    }
     let sizes: Vec<u32> = if t.offsets.is_empty() {
         vec![t.size as u32; t.num_faces()]
     } else {

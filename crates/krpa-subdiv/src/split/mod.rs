@@ -66,6 +66,17 @@ pub(crate) trait TopologySplit: Sync {
     fn faces_only(&self, _input: &StepInput<'_>) -> Result<Option<ChildFaces>, SubdivError> {
         Ok(None)
     }
+    /// The whole child level of the faces [`faces_only`](Self::faces_only) made (`verts`,
+    /// `num_vertices`) by index arithmetic, where the split can write it so; equal to what
+    /// [`child_from_faces`] derives from the faces. `None` (the default): derive it.
+    fn level_from_faces(
+        &self,
+        _input: &StepInput<'_>,
+        _verts: &[u32],
+        _num_vertices: usize,
+    ) -> Option<Level> {
+        None
+    }
     /// The whole child level with its sharpness, tags and rules (`reuse`: the faces and
     /// rules of a reduced level already made by [`reduced_faces`](Self::reduced_faces)).
     ///

@@ -59,6 +59,15 @@ impl TopologySplit for Sqrt3Split {
             verts: fv,
         }))
     }
+    /// The closed, untagged, manifold case by index arithmetic ([`closed_child`]).
+    fn level_from_faces(
+        &self,
+        input: &StepInput<'_>,
+        verts: &[u32],
+        num_vertices: usize,
+    ) -> Option<Level> {
+        closed_child(input.parent, verts, num_vertices)
+    }
     fn child_level(
         &self,
         input: &StepInput<'_>,
@@ -251,4 +260,331 @@ fn faces(p: &Level, trisect: bool) -> Result<(usize, Vec<u32>, ChildTags), Subdi
         tags.corner(v as u32, if trisect { decayed(s) } else { s });
     }
     Ok((count, fv, tags))
+}
+
+/// Whether the child of `p` is made by [`closed_child`]: every edge in two faces of
+/// opposite directions joining two different faces, no two edges joining the same two faces
+/// (which would make their flipped edges one), every vertex used and manifold, no sharpness
+/// and no holes. Linear in the size of `p`.
+fn closed_and_untagged(p: &Level) -> bool {
+    let manifold = p.edge_tags.iter().all(|&t| t == 0)
+        && p.vert_tags.iter().all(|&t| t == 0)
+        && p.edge_face_offsets.windows(2).all(|w| w[1] - w[0] == 2) // not a weight: two faces per edge
+        && p.face_offsets.windows(2).all(|w| w[1] - w[0] == 3) // not a weight: triangles
+        && !p.face_holes.contains(&true);
+    let untagged =
+        p.edge_sharpness.iter().all(|&s| s == 0.0) && p.vert_sharpness.iter().all(|&s| s == 0.0);
+    if !(manifold && untagged) {
+        return false;
+    }
+    (0..p.num_faces()).all(|f| {
+        let across = |c: usize| {
+            let k = p.edge_face_offsets[p.face_edges[c] as usize] as usize;
+            let g = p.edge_faces[k];
+            if g as usize == f {
+                p.edge_faces[k + 1]
+            } else {
+                g
+            }
+        };
+        let c = 3 * f; // not a weight: the first corner of a triangle
+        let (x, y, z) = (across(c), across(c + 1), across(c + 2));
+        x != f as u32 && y != f as u32 && z != f as u32 && x != y && y != z && x != z
+    })
+}
+
+/// The child level of a closed, untagged, manifold parent ([`closed_and_untagged`]) by
+/// index arithmetic, equal field for field to what [`child_from_tagged_faces`] derives from
+/// the faces of [`faces`] (`fv`, the child's faces, and `nv`, its vertex count, as `faces`
+/// made them); `None` for any other parent.
+///
+/// Child face `2 e` is `[a, P(f1), P(f0)]` and `2 e + 1` is `[b, P(f0), P(f1)]` for parent
+/// edge `e` from `a` to `b` in its first face `f0` (its second `f1`), `P(f) = V + f`. The
+/// child edges are the flipped edges (one per parent edge) and the spokes (one per parent
+/// corner `c`: its vertex to the point of its face), numbered in order of discovery over
+/// the child faces as a base level's are, found without a search: a spoke occurs in the
+/// child face of its corner's leaving edge (at local 2) and of its entering edge (at
+/// local 0). The ring of a parent vertex is its parent ring with each edge replaced by its
+/// child face at the vertex; the ring of a face point alternates the child faces at the
+/// face's corners and at the ends of its edges. Every ring starts at its lowest face.
+pub(crate) fn closed_child(p: &Level, fv: &[u32], nv: usize) -> Option<Level> {
+    let (pv, ne, nf) = (p.num_vertices(), p.num_edges(), p.num_faces());
+    if nf == 0 || nv != pv + nf || fv.len() != 6 * ne || !closed_and_untagged(p) {
+        return None;
+    }
+    // Per parent edge: its first corner (in its first face) and its second corner.
+    let first_corner = |e: usize| {
+        let k = p.edge_face_offsets[e] as usize;
+        let (f0, l0) = (p.edge_faces[k] as usize, p.edge_face_local[k] as usize);
+        let (f1, l1) = (
+            p.edge_faces[k + 1] as usize,
+            p.edge_face_local[k + 1] as usize,
+        );
+        let (c0, c1) = (3 * f0 + l0, 3 * f1 + l1);
+        if c0 < c1 { (c0, c1) } else { (c1, c0) }
+    };
+    let next = |c: usize| if c % 3 == 2 { c - 2 } else { c + 1 };
+    let ce = ne + 3 * nf; // not a weight: three spokes per triangle
+    let none = u32::MAX; // not a weight: "no edge yet"
+    let mut spoke = vec![none; 3 * nf];
+    let mut face_edges = vec![0u32; fv.len()];
+    let mut edge_verts: Vec<[u32; 2]> = Vec::with_capacity(ce);
+    let mut edge_faces = vec![0u32; 2 * ce];
+    let mut edge_local = vec![0u16; 2 * ce];
+    // Records the occurrence of child edge `x` (a new one when `None`) at `(k, j)`.
+    let mut seen = |x: Option<u32>, ends: [u32; 2], k: usize, j: usize| -> u32 {
+        let (x, second) = match x {
+            Some(x) => (x, 1),
+            None => {
+                edge_verts.push(ends);
+                ((edge_verts.len() - 1) as u32, 0)
+            }
+        };
+        let slot = 2 * x as usize + second;
+        edge_faces[slot] = k as u32;
+        edge_local[slot] = j as u16;
+        face_edges[3 * k + j] = x;
+        x
+    };
+    for e in 0..ne {
+        let (c0, c1) = first_corner(e);
+        let (a, b) = (p.face_verts[c0], p.face_verts[next(c0)]);
+        let (pf, pg) = ((pv + c0 / 3) as u32, (pv + c1 / 3) as u32);
+        let k = 2 * e;
+        // Face 2e: a -> P(f1) (the spoke of a's corner in f1, after c1), the flipped edge,
+        // P(f0) -> a (the spoke of c0).
+        let known = |s: u32| (s != none).then_some(s);
+        let x = seen(known(spoke[next(c1)]), [a, pg], k, 0);
+        spoke[next(c1)] = x;
+        let flip = seen(None, [pg, pf], k, 1);
+        let x = seen(known(spoke[c0]), [pf, a], k, 2);
+        spoke[c0] = x;
+        // Face 2e + 1: b -> P(f0) (the spoke after c0), the flipped edge, P(f1) -> b.
+        let x = seen(known(spoke[next(c0)]), [b, pf], k + 1, 0);
+        spoke[next(c0)] = x;
+        seen(Some(flip), [pf, pg], k + 1, 1);
+        let x = seen(known(spoke[c1]), [pg, b], k + 1, 2);
+        spoke[c1] = x;
+    }
+    drop(spoke);
+    // The child face of parent edge `e` that holds its end `v`.
+    let at_end = |e: usize, v: u32| {
+        let (c0, _) = first_corner(e);
+        2 * e + usize::from(p.face_verts[c0] != v)
+    };
+    // Vertex relations: parent vertices keep their valence, face points have six.
+    let mut voff = Vec::with_capacity(nv + 1);
+    voff.push(0u32);
+    let mut at = 0u32;
+    for v in 0..pv {
+        at += p.vert_edge_offsets[v + 1] - p.vert_edge_offsets[v];
+        voff.push(at);
+    }
+    for _ in 0..nf {
+        at += 6; // not a weight: six faces around a face point
+        voff.push(at);
+    }
+    let total = at as usize;
+    let mut vfaces = vec![0u32; total];
+    let mut vlocal = vec![0u16; total];
+    let mut vedges = vec![0u32; total];
+    // Writes a ring (faces with the vertex's corner in each), rotated to its lowest face.
+    let put = |start: usize,
+               ring: &mut dyn Iterator<Item = (u32, u16)>,
+               vfaces: &mut [u32],
+               vlocal: &mut [u16],
+               vedges: &mut [u32],
+               n: usize| {
+        let (fs, ls, es) = (
+            &mut vfaces[start..start + n],
+            &mut vlocal[start..start + n],
+            &mut vedges[start..start + n],
+        );
+        for (i, (f, l)) in ring.enumerate() {
+            fs[i] = f;
+            ls[i] = l;
+            es[i] = face_edges[3 * f as usize + l as usize];
+        }
+        let lowest = (0..n).min_by_key(|&i| fs[i]).unwrap_or(0);
+        fs.rotate_left(lowest);
+        ls.rotate_left(lowest);
+        es.rotate_left(lowest);
+    };
+    for v in 0..pv {
+        let edges = p.vertex_edges(v);
+        let mut ring = edges
+            .iter()
+            .map(|&e| (at_end(e as usize, v as u32) as u32, 0u16));
+        put(
+            voff[v] as usize,
+            &mut ring,
+            &mut vfaces,
+            &mut vlocal,
+            &mut vedges,
+            edges.len(),
+        );
+    }
+    for f in 0..nf {
+        let vs = &p.face_verts[3 * f..3 * f + 3];
+        let es = &p.face_edges[3 * f..3 * f + 3];
+        let mut ring = (0..3).flat_map(|i| {
+            let e = es[i] as usize;
+            [
+                (at_end(e, vs[i]) as u32, 2u16),
+                (at_end(e, vs[(i + 1) % 3]) as u32, 1u16),
+            ]
+        });
+        put(
+            voff[pv + f] as usize,
+            &mut ring,
+            &mut vfaces,
+            &mut vlocal,
+            &mut vedges,
+            6, // not a weight: six faces around a face point
+        );
+    }
+    let mut face_offsets = Vec::with_capacity(2 * ne + 1);
+    face_offsets.extend((0..=2 * ne).map(|k| 3 * k as u32));
+    Some(Level {
+        num_vertices: nv,
+        face_offsets,
+        face_verts: fv.to_vec(),
+        face_edges,
+        face_holes: vec![false; 2 * ne],
+        edge_face_offsets: (0..=ce).map(|x| 2 * x as u32).collect(),
+        edge_faces,
+        edge_face_local: edge_local,
+        edge_sharpness: vec![0.0; ce],
+        edge_tags: vec![0; ce],
+        edge_verts,
+        vert_face_offsets: voff.clone(),
+        vert_faces: vfaces,
+        vert_face_local: vlocal,
+        vert_edge_offsets: voff,
+        vert_edges: vedges,
+        vert_sharpness: vec![0.0; nv],
+        vert_rules: vec![Rule::Smooth; nv],
+        vert_tags: vec![0; nv],
+        max_valence: p.max_valence.max(6),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::TopologyDescriptor;
+    use krpa_scheme::SchemeKind;
+    use krpa_testkit::shapes;
+    use proptest::prelude::*;
+
+    /// The closed triangle meshes with their vertices renumbered by `vperm`, their faces
+    /// reordered by `fperm` and each face's corners rotated by `rot` (all taken modulo).
+    fn relabelled(
+        soup: &krpa_testkit::MeshSoup,
+        vperm: &[usize],
+        fperm: &[usize],
+        rot: &[usize],
+    ) -> (usize, Vec<u32>) {
+        let nv = soup.num_vertices();
+        let nf = soup.face_sizes.len();
+        let mut vmap: Vec<u32> = (0..nv as u32).collect();
+        for (i, &k) in vperm.iter().enumerate() {
+            vmap.swap(i % nv, k % nv);
+        }
+        let mut order: Vec<usize> = (0..nf).collect();
+        for (i, &k) in fperm.iter().enumerate() {
+            order.swap(i % nf, k % nf);
+        }
+        let mut fv = Vec::with_capacity(3 * nf);
+        for (i, &f) in order.iter().enumerate() {
+            let t = &soup.face_indices[3 * f..3 * f + 3];
+            let r = rot.get(i).copied().unwrap_or(0) % 3;
+            fv.extend((0..3).map(|j| vmap[t[(j + r) % 3] as usize]));
+        }
+        (nv, fv)
+    }
+
+    /// Refines `levels` sqrt(3) steps, checking at each that the index-arithmetic child
+    /// equals the child derived from its faces, field for field.
+    fn check(nv: usize, fv: &[u32], levels: usize) {
+        let sizes = vec![3u32; fv.len() / 3];
+        let d = TopologyDescriptor::new(nv, &sizes, fv);
+        let mut r = crate::Refiner::new(SchemeKind::Sqrt3, Options::default(), &d).unwrap();
+        r.refine_uniform(levels).unwrap();
+        for l in 0..levels {
+            let (p, step) = (r.level(l), r.refinement(l));
+            let input = StepInput {
+                parent: p,
+                refinement: &step,
+                counts: Sqrt3Split.child_counts(&LevelEstimate::of(
+                    p.num_vertices(),
+                    p.num_edges(),
+                    p.num_faces(),
+                    p.num_face_vertices(),
+                )),
+                scheme: SchemeKind::Sqrt3,
+                options: Options::default(),
+            };
+            let (cnv, cfv, _) = faces(p, step.trisects()).unwrap();
+            let fast = closed_child(p, &cfv, cnv).expect("a closed untagged parent");
+            let sizes = vec![3u32; cfv.len() / 3];
+            let derived = super::super::child_from_faces(&input, &sizes, &cfv, cnv).unwrap();
+            assert_eq!(fast, derived, "level {}", l + 1);
+            assert_eq!(&fast, r.level(l + 1));
+        }
+    }
+
+    #[test]
+    fn closed_child_equals_the_derived_level_on_the_shapes() {
+        for s in [
+            shapes::tetrahedron(),
+            shapes::octahedron(),
+            shapes::icosahedron(),
+        ] {
+            check(s.num_vertices(), &s.face_indices, 3);
+        }
+        let t = shapes::tri_torus(5, 4);
+        check(t.num_vertices(), &t.face_indices, 3);
+    }
+
+    #[test]
+    fn closed_child_refuses_open_tagged_and_doubled_parents() {
+        let grid = shapes::tri_grid(2, 2);
+        let d = TopologyDescriptor::new(grid.num_vertices(), &grid.face_sizes, &grid.face_indices);
+        let r = crate::Refiner::new(SchemeKind::Sqrt3, Options::default(), &d).unwrap();
+        let (nv, fv, _) = faces(r.level(0), false).unwrap();
+        assert!(closed_child(r.level(0), &fv, nv).is_none());
+        let t = shapes::tetrahedron();
+        let d = TopologyDescriptor::new(4, &t.face_sizes, &t.face_indices)
+            .with_creases(&[[0, 1]], &[0.5]);
+        let r = crate::Refiner::new(SchemeKind::Sqrt3, Options::default(), &d).unwrap();
+        let (nv, fv, _) = faces(r.level(0), false).unwrap();
+        assert!(closed_child(r.level(0), &fv, nv).is_none());
+        // Two triangles on the same three vertices: every edge joins the same two faces, so
+        // the flipped edges coincide and the level is derived.
+        let d = TopologyDescriptor::new(3, &[3, 3], &[0, 1, 2, 0, 2, 1]);
+        let r = crate::Refiner::new(SchemeKind::Sqrt3, Options::default(), &d).unwrap();
+        let (nv, fv, _) = faces(r.level(0), false).unwrap();
+        assert!(closed_child(r.level(0), &fv, nv).is_none());
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(64))]
+        #[test]
+        fn closed_child_equals_the_derived_level_relabelled(
+            shape in 0usize..4,
+            vperm in proptest::collection::vec(0usize..1000, 0..40),
+            fperm in proptest::collection::vec(0usize..1000, 0..60),
+            rot in proptest::collection::vec(0usize..3, 0..60),
+        ) {
+            let s = match shape {
+                0 => shapes::tetrahedron(),
+                1 => shapes::octahedron(),
+                2 => shapes::icosahedron(),
+                _ => shapes::tri_torus(4, 3),
+            };
+            let (nv, fv) = relabelled(&s, &vperm, &fperm, &rot);
+            check(nv, &fv, 2);
+        }
+    }
 }

@@ -56,6 +56,12 @@ impl Aux {
 }
 
 impl WeightTable {
+    /// Room for `rows` more rows of `terms` more terms in all.
+    fn reserve(&mut self, rows: usize, terms: usize) {
+        self.offsets.reserve(rows);
+        self.parents.reserve(terms);
+        self.weights.reserve(terms);
+    }
     fn push(&mut self, terms: &[(u32, f64)]) {
         for &(p, w) in terms {
             self.parents.push(p);
@@ -196,12 +202,24 @@ impl Rows {
             },
         }
     }
+    /// [`new`](Self::new) with room for `rows` rows of `terms` terms in all.
+    fn with_capacity(rows: usize, terms: usize) -> Self {
+        let mut r = Self::new();
+        r.child.reserve(rows);
+        r.table.reserve(rows, terms);
+        r
+    }
     fn push(&mut self, child: usize, terms: &[(u32, f64)]) {
         self.child.push(child as u32);
         self.table.push(terms);
     }
-    /// The table in child order (every child vertex has been pushed once).
+    /// The table in child order (every child vertex has been pushed once): as it is when
+    /// the rows were pushed in child order (the vertices-first numbering of the triangle
+    /// and quad splits), else copied row by row into that order.
     fn finish(self) -> WeightTable {
+        if self.child.iter().enumerate().all(|(i, &c)| c as usize == i) {
+            return self.table;
+        }
         let n = self.child.len();
         let mut row_of = vec![0u32; n];
         for (row, &c) in self.child.iter().enumerate() {
@@ -442,7 +460,9 @@ fn butterfly_smooth(
 /// [`butterfly_smooth`] with the crease vertices and sharp edges in the roles of boundary
 /// vertices and edges, a semi-sharp edge that becomes smooth by the blend of both.
 pub(crate) fn butterfly(p: &Level, r: &Refinement, crease: &Crease) -> WeightTable {
-    let mut rows = Rows::new();
+    // One term per kept vertex, the eight of the regular stencil per edge point.
+    let (nv, ne) = (p.num_vertices(), p.num_edges());
+    let mut rows = Rows::with_capacity(nv + ne, nv.saturating_add(ne.saturating_mul(8))); // not a weight: a capacity
     keep_vertices(p, r, &mut rows);
     let (mut terms, mut on_chain) = (Vec::new(), Vec::new());
     let (mut weights, mut around) = (Vec::new(), Vec::new());
@@ -691,6 +711,9 @@ pub(crate) fn sqrt3(p: &Level, trisect: bool) -> WeightTable {
         offsets: vec![0],
         ..WeightTable::default()
     };
+    // A term per vertex and per vertex edge end, three per face point.
+    let (nv, nf) = (p.num_vertices(), p.num_faces());
+    t.reserve(nv + nf, nv + p.vert_edges.len() + p.face_verts.len());
     let mut terms: Vec<(u32, f64)> = Vec::new();
     let (mut before, mut after) = (Vec::new(), Vec::new());
     for v in 0..p.num_vertices() {
