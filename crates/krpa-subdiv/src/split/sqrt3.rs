@@ -515,7 +515,7 @@ mod tests {
             let (p, step) = (r.level(l), r.refinement(l));
             let input = StepInput {
                 parent: p,
-                refinement: &step,
+                refinement: step,
                 counts: Sqrt3Split.child_counts(&LevelEstimate::of(
                     p.num_vertices(),
                     p.num_edges(),
