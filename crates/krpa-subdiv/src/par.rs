@@ -84,18 +84,26 @@ pub(crate) fn for_each_part<T: Send>(parts: Vec<T>, f: impl Fn(T) + Sync + Send)
     }
 }
 
-/// `n` copies of `value`, written in parallel chunks with the `rayon` feature, so that the
-/// first touch of a large buffer's pages is spread over the threads.
-pub(crate) fn filled<T: Clone + Send + Sync>(value: &T, n: usize) -> Vec<T> {
+/// Appends `f(state, i)` for every `i` of `items`, in order, to `out`: each value is written
+/// once, straight into `out`'s spare capacity, so no buffer is pre-filled. With the `rayon`
+/// feature this is rayon's indexed `par_extend` (it writes each task's values in place) over
+/// tasks of at least [`CHUNK`] items, each with its own `init()` state; without it,
+/// `Vec::extend`. Every value depends on `i` alone (the state is scratch space), so the
+/// result does not depend on the number of threads.
+pub(crate) fn extend_indexed<T: Send, S>(
+    out: &mut Vec<T>,
+    items: core::ops::Range<usize>,
+    init: impl Fn() -> S + Sync + Send,
+    f: impl Fn(&mut S, usize) -> T + Sync + Send,
+) {
     #[cfg(feature = "rayon")]
     {
         use rayon::prelude::*;
-        let mut v = Vec::with_capacity(n);
-        v.par_extend(rayon::iter::repeat_n(value.clone(), n));
-        v
+        out.par_extend(items.into_par_iter().with_min_len(CHUNK).map_init(init, f));
     }
     #[cfg(not(feature = "rayon"))]
     {
-        vec![value.clone(); n]
+        let mut state = init();
+        out.extend(items.map(|i| f(&mut state, i)));
     }
 }

@@ -1,6 +1,6 @@
 //! Primvar interpolation from one level to the next.
 
-use crate::par::{for_chunks, join};
+use crate::par::{extend_indexed, for_chunks, join};
 use crate::rules::{MaskVisitor, with_masks};
 use crate::{Level, Refinement, Refiner, SubdivError};
 use core::ops::Range;
@@ -139,6 +139,49 @@ impl<P: Primvar> Sink for ChunkSink<'_, P> {
     fn end(&mut self, dst: usize) {
         self.acc.add_weighted(&self.acc_child, 1.0);
         self.out[dst - self.out_base].clone_from(&self.acc);
+    }
+}
+
+/// Forms one child vertex at a time, in the same order of additions as [`ChunkSink`] (so
+/// the two agree bit for bit): after `end`, `acc` holds the child value.
+struct ValueSink<'a, P> {
+    src: &'a [P],
+    faces: &'a [P],
+    face_base: usize,
+    acc: P,
+    acc_child: P,
+}
+
+impl<'a, P: Primvar> ValueSink<'a, P> {
+    fn new(src: &'a [P], faces: &'a [P], face_base: usize, any: &P) -> Self {
+        ValueSink {
+            src,
+            faces,
+            face_base,
+            acc: any.clone(),
+            acc_child: any.clone(),
+        }
+    }
+}
+
+impl<P: Primvar> Sink for ValueSink<'_, P> {
+    #[inline]
+    fn begin(&mut self, _dst: usize) {
+        self.acc.clear();
+        self.acc_child.clear();
+    }
+    #[inline]
+    fn parent(&mut self, _dst: usize, src: usize, w: f64) {
+        self.acc.add_weighted(&self.src[src], w);
+    }
+    #[inline]
+    fn child(&mut self, _dst: usize, other: usize, w: f64) {
+        let face = &self.faces[other - self.face_base];
+        self.acc_child.add_weighted(face, w);
+    }
+    #[inline]
+    fn end(&mut self, _dst: usize) {
+        self.acc.add_weighted(&self.acc_child, 1.0);
     }
 }
 
@@ -452,6 +495,49 @@ impl Step<'_> {
                 })
             },
         );
+    }
+
+    /// The child values of `src` in a new vector of `n` values, each written once and in
+    /// output order (no pre-filled buffer): the face points first into their own vector
+    /// (the edge and vertex points read them), then the three runs of children in the
+    /// order of the child numbering, the face points copied into theirs. Equal bit for bit
+    /// to [`interpolate`](Self::interpolate): every value is formed by the same additions.
+    fn to_vec<S: Scheme, P: Primvar>(&self, src: &[P], any: &P, n: usize) -> Vec<P> {
+        let (vr, fr, er) = self.ranges();
+        let fb = fr.start;
+        let mut fp = Vec::new();
+        if S::KIND != SchemeKind::Loop && !fr.is_empty() {
+            fp.reserve_exact(fr.len());
+            let init = || (ValueSink::new(src, &[], fb, any), Scratch::new());
+            extend_indexed(&mut fp, 0..fr.len(), init, |(k, sc), f| {
+                self.face_points::<S, _>(f..f + 1, k, sc);
+                k.acc.clone()
+            });
+        }
+        let faces: &[P] = &fp;
+        let init = || (ValueSink::new(src, faces, fb, any), Scratch::new());
+        let mut out = Vec::with_capacity(n);
+        let mut runs = [(vr, 0u8), (fr, 1), (er, 2)];
+        runs.sort_by_key(|r| r.0.start);
+        for (run, kind) in runs {
+            if run.is_empty() {
+                continue;
+            }
+            debug_assert_eq!(run.start, out.len());
+            match kind {
+                0 => extend_indexed(&mut out, 0..run.len(), init, |(k, sc), v| {
+                    self.vertex_points::<S, _>(v..v + 1, k, sc);
+                    k.acc.clone()
+                }),
+                1 => out.extend_from_slice(faces),
+                _ => extend_indexed(&mut out, 0..run.len(), init, |(k, sc), e| {
+                    self.edge_points::<S, _>(e..e + 1, k, sc);
+                    k.acc.clone()
+                }),
+            }
+        }
+        debug_assert_eq!(out.len(), n);
+        out
     }
 
     fn face_points<S: Scheme, K: Sink>(&self, faces: Range<usize>, sink: &mut K, sc: &mut Scratch) {
@@ -777,9 +863,39 @@ impl<'a> PrimvarRefiner<'a> {
             debug_assert_eq!(t.len(), n);
             return Ok(t.to_vec(src));
         }
-        let mut dst = crate::par::filled(first, n);
-        self.interpolate_into(level, src, &mut dst)?;
-        Ok(dst)
+        let parent = self.refiner.level(level - 1);
+        if src.len() != parent.num_vertices() {
+            return Err(SubdivError::BufferLength {
+                what: "source primvars",
+                expected: parent.num_vertices(),
+                found: src.len(),
+            });
+        }
+        check_finite(level - 1, src)?;
+        let options = self.refiner.options();
+        let r = self.refiner.refinement(level - 1);
+        let st = Step {
+            options: &options,
+            crease: Crease::new(options),
+            parent,
+            child_rules: self.refiner.vertex_rules(level),
+            r,
+            bases: bases(r),
+        };
+        struct ToVec<'s, 'a, P>(&'s Step<'a>, &'s [P], &'s P, usize);
+        impl<P: Primvar> MaskVisitor for ToVec<'_, '_, P> {
+            type Output = Vec<P>;
+            fn visit<S: Scheme>(self) -> Vec<P> {
+                self.0.to_vec::<S, P>(self.1, self.2, self.3)
+            }
+        }
+        // `None` for the table schemes, refused by `check_step`.
+        with_masks(self.refiner.scheme(), ToVec(&st, src, first, n)).ok_or(
+            SubdivError::NotOnEngine {
+                scheme: self.refiner.scheme().name(),
+                what: "primvar interpolation",
+            },
+        )
     }
 
     /// The primvars of every level, base first, from the base values.

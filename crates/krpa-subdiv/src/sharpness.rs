@@ -4,7 +4,7 @@
 
 use crate::Refinement;
 use crate::level::Level;
-use crate::par::{for_chunks, join};
+use crate::par::extend_indexed;
 use krpa_scheme::{Crease, Rule, is_sharp};
 
 /// The rules of the `cv` child vertices of `p`, from the parent alone
@@ -23,71 +23,79 @@ pub(crate) fn rules_from_parent(
     if p.edge_verts.iter().any(|&[a, b]| a == b) {
         return None;
     }
-    let mut rules = crate::par::filled(&Rule::Smooth, cv);
-    let (vb, _, eb) = r.bases();
-    let (vb, eb) = (vb as usize, eb as usize);
+    let (vb, fb, eb) = r.bases();
+    let (vb, fb, eb) = (vb as usize, fb as usize, eb as usize);
     let (nv, ne) = (p.num_vertices(), p.num_edges());
-    // The children of vertices and of edges are two disjoint runs (face points stay smooth).
-    let (vr, er) = if vb < eb {
-        let (a, b) = rules.split_at_mut(eb);
-        (&mut a[vb..vb + nv], &mut b[..ne])
-    } else {
-        let (a, b) = rules.split_at_mut(vb);
-        (&mut b[..nv], &mut a[eb..eb + ne])
-    };
-    join(
-        || {
-            for_chunks(er, |start, out| {
-                let mut around = Vec::new();
-                for (i, rule) in out.iter_mut().enumerate() {
-                    let e = start + i;
-                    let s = p.edge_sharpness[e];
-                    if s <= 0.0 {
-                        continue;
-                    }
-                    let sharp = p.edge_verts[e]
-                        .iter()
-                        .filter(|&&v| {
-                            is_sharp(half_sharpness(p, crease, s, v as usize, &mut around))
-                        })
-                        .count();
-                    *rule = crease.vertex_rule(0.0, sharp);
+    let nf = cv.checked_sub(nv + ne)?;
+    // Each rule written once, in child order: the children of vertices, faces and edges
+    // are three contiguous runs (face points stay smooth).
+    let mut rules = Vec::with_capacity(cv);
+    let mut runs = [(vb, nv, 0u8), (fb, nf, 1), (eb, ne, 2)];
+    runs.sort_by_key(|r| r.0);
+    for (start, len, kind) in runs {
+        if len == 0 {
+            continue;
+        }
+        if start != rules.len() {
+            return None;
+        }
+        match kind {
+            0 => extend_indexed(
+                &mut rules,
+                0..len,
+                || (Vec::new(), Vec::new()),
+                |(parent, child), v| vertex_rule(p, crease, v, parent, child),
+            ),
+            1 => rules.resize(start + len, Rule::Smooth),
+            _ => extend_indexed(&mut rules, 0..len, Vec::new, |around, e| {
+                let s = p.edge_sharpness[e];
+                if s <= 0.0 {
+                    return Rule::Smooth;
                 }
-            })
-        },
-        || {
-            for_chunks(vr, |start, out| {
-                let (mut parent, mut child) = (Vec::new(), Vec::new());
-                for (i, rule) in out.iter_mut().enumerate() {
-                    let v = start + i;
-                    // Sharpness only decays: a smooth parent vertex (no sharp edge, not sharp
-                    // itself) has a smooth child.
-                    if p.vert_rules[v] == Rule::Smooth {
-                        continue;
-                    }
-                    let edges = p.vertex_edges(v);
-                    let sharp = if crease.is_uniform() {
-                        edges
-                            .iter()
-                            .filter(|&&e| {
-                                is_sharp(crease.subdivide_uniform(p.edge_sharpness[e as usize]))
-                            })
-                            .count()
-                    } else {
-                        parent.clear();
-                        parent.extend(edges.iter().map(|&e| p.edge_sharpness[e as usize]));
-                        child.clear();
-                        child.resize(parent.len(), 0.0);
-                        crease.subdivide_edges_around_vertex(&parent, &mut child);
-                        child.iter().filter(|&&x| is_sharp(x)).count()
-                    };
-                    let vs = crease.subdivide_vertex(p.vert_sharpness[v]);
-                    *rule = crease.vertex_rule(vs, sharp);
-                }
-            })
-        },
-    );
+                let sharp = p.edge_verts[e]
+                    .iter()
+                    .filter(|&&v| is_sharp(half_sharpness(p, crease, s, v as usize, around)))
+                    .count();
+                crease.vertex_rule(0.0, sharp)
+            }),
+        }
+    }
+    if rules.len() != cv {
+        return None;
+    }
     Some(rules)
+}
+
+/// The rule of the child of parent vertex `v` (`parent` and `child` are scratch).
+#[inline]
+fn vertex_rule(
+    p: &Level,
+    crease: &Crease,
+    v: usize,
+    parent: &mut Vec<f32>,
+    child: &mut Vec<f32>,
+) -> Rule {
+    // Sharpness only decays: a smooth parent vertex (no sharp edge, not sharp itself) has a
+    // smooth child.
+    if p.vert_rules[v] == Rule::Smooth {
+        return Rule::Smooth;
+    }
+    let edges = p.vertex_edges(v);
+    let sharp = if crease.is_uniform() {
+        edges
+            .iter()
+            .filter(|&&e| is_sharp(crease.subdivide_uniform(p.edge_sharpness[e as usize])))
+            .count()
+    } else {
+        parent.clear();
+        parent.extend(edges.iter().map(|&e| p.edge_sharpness[e as usize]));
+        child.clear();
+        child.resize(parent.len(), 0.0);
+        crease.subdivide_edges_around_vertex(parent, child);
+        child.iter().filter(|&&x| is_sharp(x)).count()
+    };
+    let vs = crease.subdivide_vertex(p.vert_sharpness[v]);
+    crease.vertex_rule(vs, sharp)
 }
 
 /// The child sharpness of the half at vertex `v` of an edge of sharpness `s > 0`
