@@ -502,7 +502,7 @@ impl Step<'_> {
     /// (the edge and vertex points read them), then the three runs of children in the
     /// order of the child numbering, the face points copied into theirs. Equal bit for bit
     /// to [`interpolate`](Self::interpolate): every value is formed by the same additions.
-    fn to_vec<S: Scheme, P: Primvar>(&self, src: &[P], any: &P, n: usize) -> Vec<P> {
+    fn interpolated<S: Scheme, P: Primvar>(&self, src: &[P], any: &P, n: usize) -> Vec<P> {
         let (vr, fr, er) = self.ranges();
         let fb = fr.start;
         let mut fp = Vec::new();
@@ -886,7 +886,7 @@ impl<'a> PrimvarRefiner<'a> {
         impl<P: Primvar> MaskVisitor for ToVec<'_, '_, P> {
             type Output = Vec<P>;
             fn visit<S: Scheme>(self) -> Vec<P> {
-                self.0.to_vec::<S, P>(self.1, self.2, self.3)
+                self.0.interpolated::<S, P>(self.1, self.2, self.3)
             }
         }
         // `None` for the table schemes, refused by `check_step`.
