@@ -7,7 +7,7 @@
 //! curvature, torsion, rotation-minimising frames), arc length, nearest points,
 //! interpolation and least-squares fitting, continuity classification and joins, and curve
 //! subdivision (Chaikin, Lane-Riesenfeld, the cubic B-spline rule binary and ternary, the
-//! 4-point scheme).
+//! 4-point scheme binary and ternary).
 //!
 //! ## Place in the layers
 //!

@@ -466,3 +466,85 @@ pub fn four_point_subdivision<P: Linear>(
         }
     }))
 }
+
+/// The interpolating ternary 4-point scheme, `levels` times: the old points kept and each
+/// edge `(p_i, p_{i+1})` trisected by
+/// `a_i = (-5 p_{i-1} + 60 p_i + 30 p_{i+1} - 4 p_{i+2}) / 81` (near `p_i`) and its mirror
+/// image `b_i = (-4 p_{i-1} + 30 p_i + 60 p_{i+1} - 5 p_{i+2}) / 81`: the cubic through the
+/// four points evaluated at a third and two thirds of the edge, so cubics are reproduced.
+/// The output is `p_0, a_0, b_0, p_1, ...`; a closed polygon of `n` points becomes `3 n`
+/// (indices cyclic), an open one `3 n - 2` ending with `p_{n-1}`, with the ghost points
+/// `p_{-1} = 2 p_0 - p_1` and `p_n = 2 p_{n-1} - p_{n-2}` (as
+/// [`four_point_subdivision`]'s ends). This is the boundary rule of Labsik and Greiner's
+/// interpolating sqrt(3) subdivision (applied every second step).
+///
+/// Errors: [`CurveError::TooFewPoints`] for an open polygon of fewer than 2 or a closed one
+/// of fewer than 3 points; [`CurveError::InvalidArgument`] when the result would not fit in
+/// memory.
+///
+/// Reference: Hassan, Ivrissimtzis, Dodgson and Sabin, "An interpolating 4-point C^2
+/// ternary stationary subdivision scheme", *CAGD* 19, 2002 (the scheme with `mu = 1/27`,
+/// the cubic-precision member of that family); Labsik and Greiner, "Interpolatory
+/// sqrt(3)-subdivision", Eurographics 2000, section 5.
+///
+/// ```
+/// use krpa_curve::{PolygonKind, ternary_four_point_subdivision};
+/// // Samples of y = x^3 at x = -3, 0, 3, 6: the points at x = 1 and 2 are on the cubic.
+/// let p = [[-3.0_f64, -27.0], [0.0, 0.0], [3.0, 27.0], [6.0, 216.0]];
+/// let r = ternary_four_point_subdivision(&p, PolygonKind::Open, 1).unwrap();
+/// assert_eq!(r.len(), 10);
+/// assert_eq!(r[3], [0.0, 0.0]);
+/// assert!((r[4][0] - 1.0).abs() < 1e-14 && (r[4][1] - 1.0).abs() < 1e-13);
+/// assert!((r[5][0] - 2.0).abs() < 1e-14 && (r[5][1] - 8.0).abs() < 1e-13);
+/// ```
+pub fn ternary_four_point_subdivision<P: Linear>(
+    points: &[P],
+    kind: PolygonKind,
+    levels: usize,
+) -> Result<Vec<P>, CurveError> {
+    let n = points.len();
+    check_count("ternary 4-point subdivision", n, kind, 2)?;
+    let len = output_len_of::<P>(n, 3, 2, kind, levels)?;
+    let w = |x: f64| P::Scalar::from_f64(x / 81.0);
+    let (w0, w1, w2, w3) = (w(-5.0), w(60.0), w(30.0), w(-4.0));
+    let two = P::Scalar::from_f64(2.0);
+    // The point of edge (b, c) near b, with a before b and d after c.
+    let near = |a: P, b: P, c: P, d: P| {
+        a.scale(w0)
+            .add(b.scale(w1))
+            .add(c.scale(w2))
+            .add(d.scale(w3))
+    };
+    Ok(refine_levels(points, len, levels, |cur, next| {
+        let m = cur.len();
+        match kind {
+            PolygonKind::Open => {
+                for i in 0..m - 1 {
+                    let before = if i == 0 {
+                        cur[0].scale(two).sub(cur[1])
+                    } else {
+                        cur[i - 1]
+                    };
+                    let after = if i + 2 == m {
+                        cur[m - 1].scale(two).sub(cur[m - 2])
+                    } else {
+                        cur[i + 2]
+                    };
+                    next.push(cur[i]);
+                    next.push(near(before, cur[i], cur[i + 1], after));
+                    next.push(near(after, cur[i + 1], cur[i], before));
+                }
+                next.push(cur[m - 1]);
+            }
+            PolygonKind::Closed => {
+                for i in 0..m {
+                    let (a, b) = (cur[(i + m - 1) % m], cur[i]);
+                    let (c, d) = (cur[(i + 1) % m], cur[(i + 2) % m]);
+                    next.push(b);
+                    next.push(near(a, b, c, d));
+                    next.push(near(d, c, b, a));
+                }
+            }
+        }
+    }))
+}

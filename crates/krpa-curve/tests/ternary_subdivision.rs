@@ -1,10 +1,14 @@
 //! The ternary cubic B-spline rule: a hand-computed step, and the refined polygon as the
 //! control polygon of the same uniform cubic B-spline on knots trisected, evaluated
-//! independently by krpa-basis (The NURBS Book A2.1 + A2.2).
+//! independently by krpa-basis (The NURBS Book A2.1 + A2.2). The ternary 4-point rule:
+//! interpolation, cubic precision (samples of a random cubic at the integers refine to its
+//! samples at the thirds, away from the ghost-point ends), counts and errors.
 
 use krpa_basis::KnotVector;
 use krpa_core::{Euclidean, Linear};
-use krpa_curve::{CurveError, PolygonKind, ternary_cubic_bspline_subdivision};
+use krpa_curve::{
+    CurveError, PolygonKind, ternary_cubic_bspline_subdivision, ternary_four_point_subdivision,
+};
 use proptest::prelude::*;
 
 type V2 = [f64; 2];
@@ -122,4 +126,53 @@ proptest! {
         });
         prop_assert!(found);
     }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+
+    /// The ternary 4-point rule keeps every old point and reproduces cubics: the samples
+    /// `(t, c(t))` at `t = 0..n` refine to `(t, c(t))` at the thirds, except on the end
+    /// edges, where the ghost points are linear extrapolations.
+    #[test]
+    fn ternary_four_point_keeps_points_and_reproduces_cubics(
+        c in prop::array::uniform4(-2.0..2.0_f64),
+        n in 4usize..12,
+        levels in 1usize..3,
+    ) {
+        let f = |t: f64| c[0] + t * (c[1] + t * (c[2] + t * c[3]));
+        let p: Vec<V2> = (0..n).map(|i| [i as f64, f(i as f64)]).collect();
+        let r = ternary_four_point_subdivision(&p, PolygonKind::Open, 1).unwrap();
+        prop_assert_eq!(r.len(), 3 * n - 2);
+        for i in 0..n {
+            prop_assert_eq!(r[3 * i], p[i]);
+        }
+        for (k, q) in r.iter().enumerate().take(3 * n - 5).skip(3) {
+            let t = k as f64 / 3.0;
+            prop_assert!((q[0] - t).abs() < 1e-12 && (q[1] - f(t)).abs() < 1e-9, "{k}: {q:?}");
+        }
+        let closed = ternary_four_point_subdivision(&p, PolygonKind::Closed, levels).unwrap();
+        prop_assert_eq!(closed.len(), n * 3usize.pow(levels as u32));
+    }
+}
+
+#[test]
+fn ternary_four_point_counts_and_errors() {
+    let p = [[0.0, 0.0], [1.0, 0.0]];
+    // Two points: a straight segment trisected.
+    let r = ternary_four_point_subdivision(&p, PolygonKind::Open, 1).unwrap();
+    assert_eq!(r.len(), 4);
+    assert!((r[1][0] - 1.0 / 3.0).abs() < 1e-15 && (r[2][0] - 2.0 / 3.0).abs() < 1e-15);
+    assert!(matches!(
+        ternary_four_point_subdivision(&p[..1], PolygonKind::Open, 1),
+        Err(CurveError::TooFewPoints { .. })
+    ));
+    assert!(matches!(
+        ternary_four_point_subdivision(&p, PolygonKind::Closed, 1),
+        Err(CurveError::TooFewPoints { .. })
+    ));
+    assert!(matches!(
+        ternary_four_point_subdivision(&p, PolygonKind::Open, 200),
+        Err(CurveError::InvalidArgument(_))
+    ));
 }

@@ -17,6 +17,7 @@
 //! | [`CurveRule::QuadraticBSpline`] | Doo-Sabin, mid-edge | uniform quadratic B-spline (Chaikin) | Chaikin 1974 |
 //! | [`CurveRule::TernaryCubicBSpline`] | sqrt(3) (two steps) | uniform cubic B-spline, knots trisected | Kobbelt 2000, section 4 |
 //! | [`CurveRule::FourPoint`] | butterfly, Kobbelt | the 4-point curve, `C^1`, interpolating | Dyn, Levin and Gregory 1987 |
+//! | [`CurveRule::TernaryFourPoint`] | interpolating sqrt(3) (two steps) | the ternary 4-point curve, interpolating, cubic precision | Hassan, Ivrissimtzis, Dodgson and Sabin 2002; Labsik and Greiner 2000 |
 //!
 //! The modified butterfly's crease is the 4-point curve (Zorin, Schroeder and Sweldens,
 //! *Interpolating subdivision for meshes with arbitrary topology*, SIGGRAPH 1996), a `C^1`
@@ -47,7 +48,8 @@ pub struct CurveMask {
 /// ```
 /// use krpa_scheme::CurveRule;
 /// for r in [CurveRule::CubicBSpline, CurveRule::QuadraticBSpline,
-///           CurveRule::TernaryCubicBSpline, CurveRule::FourPoint] {
+///           CurveRule::TernaryCubicBSpline, CurveRule::FourPoint,
+///           CurveRule::TernaryFourPoint] {
 ///     assert_eq!(r.masks().len(), r.arity());
 ///     for m in r.masks() {
 ///         assert!((m.weights.iter().sum::<f64>() - 1.0).abs() < 1e-15);
@@ -77,6 +79,14 @@ pub enum CurveRule {
     /// subdivision scheme for curve design*, CAGD 4, 1987, tension `1/16`). The limit is
     /// `C^1` and reproduces cubics; every point is its own limit.
     FourPoint,
+    /// The interpolating ternary 4-point rule of the interpolating sqrt(3) boundary (two
+    /// sqrt(3) steps trisect a boundary edge): old points kept, the points at a third and
+    /// two thirds of an edge `(-5, 60, 30, -4) / 81` and `(-4, 30, 60, -5) / 81` (the cubic
+    /// through four consecutive points; Hassan, Ivrissimtzis, Dodgson and Sabin, *An
+    /// interpolating 4-point C^2 ternary stationary subdivision scheme*, CAGD 19, 2002, with
+    /// `mu = 1/27`; Labsik and Greiner, *Interpolatory sqrt(3)-subdivision*, Eurographics
+    /// 2000, section 5). Every point is its own limit.
+    TernaryFourPoint,
 }
 
 const CUBIC: [CurveMask; 2] = [
@@ -123,6 +133,20 @@ const FOUR_POINT: [CurveMask; 2] = [
         weights: &[-0.0625, 0.5625, 0.5625, -0.0625],
     },
 ];
+const TERNARY_FOUR_POINT: [CurveMask; 3] = [
+    CurveMask {
+        first: 0,
+        weights: &[1.0],
+    },
+    CurveMask {
+        first: -1,
+        weights: &[-5.0 / 81.0, 60.0 / 81.0, 30.0 / 81.0, -4.0 / 81.0],
+    },
+    CurveMask {
+        first: -1,
+        weights: &[-4.0 / 81.0, 30.0 / 81.0, 60.0 / 81.0, -5.0 / 81.0],
+    },
+];
 const CUBIC_LIMIT: CurveMask = CurveMask {
     first: -1,
     weights: &[1.0 / 6.0, 4.0 / 6.0, 1.0 / 6.0],
@@ -159,6 +183,7 @@ impl CurveRule {
             Self::QuadraticBSpline => &QUADRATIC,
             Self::TernaryCubicBSpline => &TERNARY,
             Self::FourPoint => &FOUR_POINT,
+            Self::TernaryFourPoint => &TERNARY_FOUR_POINT,
         }
     }
 
@@ -170,7 +195,7 @@ impl CurveRule {
     /// assert!(!CurveRule::CubicBSpline.is_interpolating());
     /// ```
     pub fn is_interpolating(self) -> bool {
-        self == Self::FourPoint
+        matches!(self, Self::FourPoint | Self::TernaryFourPoint)
     }
 
     /// The limit mask: the point of the limit curve that belongs to old point `i` (for the
@@ -187,7 +212,7 @@ impl CurveRule {
         match self {
             Self::CubicBSpline | Self::TernaryCubicBSpline => CUBIC_LIMIT,
             Self::QuadraticBSpline => QUADRATIC_LIMIT,
-            Self::FourPoint => INTERPOLATING_LIMIT,
+            Self::FourPoint | Self::TernaryFourPoint => INTERPOLATING_LIMIT,
         }
     }
 

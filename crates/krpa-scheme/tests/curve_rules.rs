@@ -1,13 +1,14 @@
 //! Each crease curve rule of `krpa_scheme::CurveRule`, applied to a closed polyline, equals
 //! krpa-curve's curve of that rule to 1e-12 (krpa-curve is written independently, from the
 //! same published rules): the cubic B-spline rule against `cubic_bspline_subdivision`,
-//! Chaikin's against `chaikin`, the 4-point rule against `four_point_subdivision`, and the
+//! Chaikin's against `chaikin`, the 4-point rule against `four_point_subdivision`, the
+//! ternary 4-point rule against `ternary_four_point_subdivision`, and the
 //! ternary cubic rule against the periodic cubic B-spline itself (its refined polygon, with
 //! knots trisected, defines the same curve). Limit masks are points of the curves.
 
 use krpa_curve::{
     BSplineCurve, FOUR_POINT_DEFAULT_TENSION, PolygonKind, chaikin, cubic_bspline_subdivision,
-    four_point_subdivision,
+    four_point_subdivision, ternary_four_point_subdivision,
 };
 use krpa_scheme::{CurveMask, CurveRule};
 use proptest::prelude::*;
@@ -80,6 +81,19 @@ proptest! {
         // Interpolating: the old points are kept, every 2^levels-th.
         for (i, q) in p.iter().enumerate() {
             prop_assert_eq!(*q, ours[i << levels]);
+        }
+    }
+
+    /// The ternary 4-point rule (interpolating sqrt(3) boundaries and creases), same order
+    /// as krpa-curve's.
+    #[test]
+    fn ternary_four_point_rule_is_krpa_curve_ternary_four_point(p in polygon(), levels in 1usize..3) {
+        let ours = refine_n(CurveRule::TernaryFourPoint, &p, levels);
+        let theirs = ternary_four_point_subdivision(&p, PolygonKind::Closed, levels).unwrap();
+        prop_assert!(close(&ours, &theirs));
+        let step = 3usize.pow(levels as u32);
+        for (i, q) in p.iter().enumerate() {
+            prop_assert_eq!(*q, ours[i * step]);
         }
     }
 
