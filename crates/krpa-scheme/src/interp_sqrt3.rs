@@ -22,13 +22,20 @@ use core::f64::consts::PI;
 ///   `w_K = 1 - a^2` (the paper's extraordinary rule, section 4; these are the weights of
 ///   OpenMesh's `InterpolatingSqrt3LGT`).
 ///
-/// Boundary rules (the paper's section 5; weights only, the step in `krpa-subdiv` takes
-/// closed meshes): in every second step a boundary edge is trisected by the interpolating
-/// ternary four-point rule [`BOUNDARY_EDGE`](Self::BOUNDARY_EDGE), `(-4, 30, 60, -5) / 81`,
-/// and the face points of triangles touching the boundary use
+/// Boundary rules (the paper's section 5, as OpenMesh's `InterpolatingSqrt3LGT` builds
+/// them; krpa-subdiv's engine applies them on the sqrt(3) split's two-step boundary, and
+/// along sharp creases as along a boundary): in every second step a boundary edge is
+/// trisected by the interpolating ternary four-point rule
+/// [`BOUNDARY_EDGE`](Self::BOUNDARY_EDGE), `(-5, 60, 30, -4) / 81` (the cubic through the
+/// four points evaluated at a third of the edge: the ternary four-point scheme of Hassan,
+/// Ivrissimtzis, Dodgson and Sabin 2002 with `mu = 1/27`, which reproduces cubics), with
+/// the phantom point [`END_EXTRAPOLATION`](Self::END_EXTRAPOLATION) beyond a crease
+/// chain's end; in the other steps the face points of triangles touching the boundary use
+/// [`BOUNDARY_FACE_ALONE`](Self::BOUNDARY_FACE_ALONE) (three boundary edges),
 /// [`BOUNDARY_FACE_EAR`](Self::BOUNDARY_FACE_EAR) (two boundary edges),
-/// [`BOUNDARY_FACE_EDGE`](Self::BOUNDARY_FACE_EDGE) (one boundary edge, regular apex) or
-/// the apex's extraordinary stencil.
+/// [`BOUNDARY_FACE_EDGE`](Self::BOUNDARY_FACE_EDGE) (one boundary edge, regular or
+/// boundary apex) or the apex's extraordinary stencil. Boundary vertices count as regular
+/// corners of the other faces.
 ///
 /// ```
 /// use krpa_scheme::InterpolatingSqrt3;
@@ -57,8 +64,29 @@ impl InterpolatingSqrt3 {
     /// ```
     pub const BOUNDARY_EDGE: [f64; 4] = [-5.0 / 81.0, 20.0 / 27.0, 10.0 / 27.0, -4.0 / 81.0];
 
-    /// The face point of a boundary triangle with two boundary edges (an ear): the centroid.
-    pub const BOUNDARY_FACE_EAR: [f64; 3] = [1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0];
+    /// The face point of a triangle all of whose edges are on the boundary: the centroid.
+    pub const BOUNDARY_FACE_ALONE: [f64; 3] = [1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0];
+
+    /// The face point of a boundary triangle with two boundary edges (an ear) meeting at its
+    /// tip `b`, its other corners `a`, `c` and `d` the far vertex of the triangle across
+    /// its inner edge `(c, a)`: `7/24 b + 3/8 (a + c) - 1/24 d`, in the order
+    /// `(b, a and c, d)` (OpenMesh's `InterpolatingSqrt3LGT`).
+    ///
+    /// ```
+    /// use krpa_scheme::InterpolatingSqrt3;
+    /// let [t, o, d] = InterpolatingSqrt3::BOUNDARY_FACE_EAR;
+    /// assert!((t + 2.0 * o + d - 1.0).abs() < 1e-15);
+    /// ```
+    pub const BOUNDARY_FACE_EAR: [f64; 3] = [7.0 / 24.0, 3.0 / 8.0, -1.0 / 24.0];
+
+    /// The phantom point beyond the end `u` of a crease chain whose first edge is `(u, w)`:
+    /// `2 u - w` (linear extrapolation, as krpa-curve's open polygons end), in the order
+    /// `(u, w)`.
+    ///
+    /// ```
+    /// assert_eq!(krpa_scheme::InterpolatingSqrt3::END_EXTRAPOLATION, [2.0, -1.0]);
+    /// ```
+    pub const END_EXTRAPOLATION: [f64; 2] = [2.0, -1.0];
 
     /// The face point of a boundary triangle with one boundary edge `(a, b)` and a regular
     /// (or boundary) apex `c`: `1/2 c + 1/3 (a + b) - 1/12 (d + e)`, `d` and `e` the far

@@ -408,10 +408,15 @@ impl SchemeKind {
     /// assert!(SchemeKind::Sqrt3.supports_creases());
     /// assert!(SchemeKind::Butterfly.supports_creases());
     /// assert!(SchemeKind::Kobbelt.supports_creases());
+    /// assert!(SchemeKind::InterpolatingSqrt3.supports_creases());
     /// assert!(!SchemeKind::DooSabin.supports_creases());
     /// ```
     pub fn supports_creases(self) -> bool {
-        self.is_opensubdiv() || matches!(self, Self::Sqrt3 | Self::Butterfly | Self::Kobbelt)
+        self.is_opensubdiv()
+            || matches!(
+                self,
+                Self::Sqrt3 | Self::Butterfly | Self::Kobbelt | Self::InterpolatingSqrt3
+            )
     }
     /// The size of the neighbourhood that influences a point: 0 for bilinear, 1 otherwise.
     /// With boundary interpolation `None`, faces on the boundary become holes only when it

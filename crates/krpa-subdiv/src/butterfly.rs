@@ -41,8 +41,9 @@ use crate::{Primvar, SubdivError, TopologyDescriptor};
 ///
 /// # Errors
 /// [`SubdivError`] for faces that are not triangles, non-manifold or inconsistently oriented
-/// meshes, interior vertices of valence below 3, tags, or a point count that is not the
-/// vertex count;
+/// meshes, interior vertices of valence below 3, boundary mode none on an open mesh, or a
+/// point count that is not the vertex count (creases, corners and holes are taken: a hole
+/// is refined, its child faces left out of the output, as OpenSubdiv's);
 /// [`SubdivError::MemoryBudget`](crate::SubdivError::MemoryBudget) when a level would need more than
 /// [`DEFAULT_MEMORY_BUDGET`](crate::DEFAULT_MEMORY_BUDGET) bytes of topology (or `levels`
 /// is so large that the levels' bookkeeping alone would), [`SubdivError::NonFinite`](crate::SubdivError::NonFinite) for a

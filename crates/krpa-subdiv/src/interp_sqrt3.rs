@@ -1,4 +1,5 @@
-//! The interpolating sqrt(3) refinement of Labsik and Greiner, on closed triangle meshes:
+//! The interpolating sqrt(3) refinement of Labsik and Greiner, on closed and open triangle
+//! meshes:
 //! the public functions, on the engine ([`Refiner`](crate::Refiner) with
 //! [`SchemeKind::InterpolatingSqrt3`], the sqrt(3) split, and the weights of
 //! [`krpa_scheme::InterpolatingSqrt3`]).
@@ -10,24 +11,31 @@ use krpa_scheme::SchemeKind;
 use crate::polymesh::{PolyMesh, refine_levels};
 use crate::{Primvar, SubdivError, TopologyDescriptor};
 
-/// Refines a closed triangle mesh `levels` times by the interpolating sqrt(3) scheme of
-/// Labsik and Greiner (*Interpolatory sqrt(3)-subdivision*, Eurographics 2000) and returns
-/// every level, the base first.
+/// Refines a triangle mesh `levels` times by the interpolating sqrt(3) scheme of Labsik
+/// and Greiner (*Interpolatory sqrt(3)-subdivision*, Eurographics 2000) and returns every
+/// level, the base first.
 ///
 /// Each step keeps every vertex, inserts one point per triangle (the 12-point stencil
 /// when its three corners have valence 6, else the mean of the stencils of its irregular
 /// corners, [`InterpolatingSqrt3`]) and flips every old edge, as Kobbelt's sqrt(3)
 /// ([`sqrt3`](crate::sqrt3)) does: three times as many triangles. New vertices are
-/// numbered after the old ones, face by face. Equal to OpenMesh's `InterpolatingSqrt3LGT`.
+/// numbered after the old ones, face by face. Boundaries follow the paper's two-step rule:
+/// kept in odd steps (the face points of boundary triangles by the boundary stencils of
+/// [`InterpolatingSqrt3`]) and trisected in even ones by the interpolating ternary
+/// four-point rule along the boundary, so the boundary converges to that curve
+/// (krpa-curve's `ternary_four_point_subdivision`). Equal to OpenMesh's
+/// `InterpolatingSqrt3LGT` on closed meshes and on open meshes without ears (OpenMesh
+/// never applies its own ear rule; see `tests/interp_sqrt3.rs`). The descriptor's crease
+/// and corner tags are taken: a crease of sharpness at least 1 is refined as the boundary,
+/// its sharpness decaying by one per step pair; sharpness below 1 refines as smooth.
 /// Runs on the engine: [`Refiner`](crate::Refiner) with
 /// [`SchemeKind::InterpolatingSqrt3`] and
 /// [`PrimvarRefiner::interpolate_all`](crate::PrimvarRefiner::interpolate_all).
 ///
 /// # Errors
-/// [`SubdivError::Boundary`](crate::SubdivError::Boundary) naming a boundary vertex for an
-/// open mesh (the boundary rules are in [`InterpolatingSqrt3`], the step is not built for
-/// them yet); the validation errors of [`sqrt3`](crate::sqrt3) (faces that are not
-/// triangles, non-manifold input, tags, point count, non-finite points, the memory budget).
+/// The validation errors of [`sqrt3`](crate::sqrt3) (faces that are not triangles,
+/// non-manifold input, holes, boundary mode none, point count, non-finite points, the
+/// memory budget).
 ///
 /// ```
 /// use krpa_subdiv::{TopologyDescriptor, interpolating_sqrt3};

@@ -1,5 +1,5 @@
 //! Kobbelt's interpolatory quad scheme on quad nets, with virtual points at extraordinary
-//! interior vertices; the public functions, on the engine ([`Refiner`](crate::Refiner)
+//! interior and boundary vertices; the public functions, on the engine ([`Refiner`](crate::Refiner)
 //! with the quad split and the weights of [`krpa_scheme::Kobbelt`]).
 
 #[cfg(doc)]
@@ -32,8 +32,20 @@ use crate::{Primvar, SubdivError, TopologyDescriptor};
 /// the point behind `p` on the line from a neighbour `q` is Kobbelt's virtual point
 /// ([`Kobbelt::virtual_opposite_weights`]: the ring's degree-2 trigonometric interpolant
 /// reflected through `p`, the real opposite neighbour at valence 4), and on a net with such
-/// a vertex every face point is the mean of the rule's two directions. Boundary vertices
-/// must be regular: 3 along the boundary and 2 at corners.
+/// a vertex every face point is the mean of the rule's two directions.
+///
+/// Boundary vertices may have any valence (Kobbelt's rule at extraordinary boundary
+/// vertices, derived from the scheme's definition since the paper's text was not at hand):
+/// the boundary is a curve of the scheme, the four-point curve of the boundary polygon on
+/// its own, continued through every boundary vertex and ended at the net's corners (one
+/// face) by the extrapolation above; every grid line from the interior ends at the boundary
+/// vertex it reaches, so the point behind a boundary vertex `p` on the line from an interior
+/// neighbour `q` is the virtual point `2 p - q` that continues the line straight through
+/// `p`, at every valence, as at a regular boundary vertex (3 edges), where it is already
+/// the rule; and as at extraordinary interior vertices, face points are the mean of the
+/// two directions on a net with a boundary vertex of more than two faces. So the regular
+/// boundary keeps its rule, a straight boundary stays straight, the input is interpolated
+/// and cubics are reproduced on the regular part (`tests/kobbelt.rs`).
 ///
 /// Runs on the engine: [`Refiner`](crate::Refiner) with [`SchemeKind::Kobbelt`] and
 /// [`PrimvarRefiner::interpolate_all`](crate::PrimvarRefiner::interpolate_all). Old
@@ -43,10 +55,12 @@ use crate::{Primvar, SubdivError, TopologyDescriptor};
 /// split numbers them for every scheme ([`Refiner::faces`](crate::Refiner::faces)).
 ///
 /// # Errors
-/// [`SubdivError::Extraordinary`](crate::SubdivError::Extraordinary) at a boundary vertex
-/// of another valence or an interior vertex of valence below 3, [`SubdivError::NotQuad`](crate::SubdivError::NotQuad) for other
+/// [`SubdivError::Extraordinary`](crate::SubdivError::Extraordinary) at an interior vertex
+/// of valence below 3, [`SubdivError::NotQuad`](crate::SubdivError::NotQuad) for other
 /// polygons, and the other [`SubdivError`]s for non-manifold or inconsistently oriented
-/// meshes, tags, or a point count that is not the vertex count;
+/// meshes, boundary mode none on an open mesh, or a point count that is not the vertex
+/// count (creases, corners and holes are taken: a hole is refined, its child faces left
+/// out of the output, as OpenSubdiv's);
 /// [`SubdivError::MemoryBudget`](crate::SubdivError::MemoryBudget) when a level would need more than
 /// [`DEFAULT_MEMORY_BUDGET`](crate::DEFAULT_MEMORY_BUDGET) bytes of topology (or `levels`
 /// is so large that the levels' bookkeeping alone would), [`SubdivError::NonFinite`](crate::SubdivError::NonFinite) for a

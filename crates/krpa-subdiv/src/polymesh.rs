@@ -122,9 +122,18 @@ pub(crate) fn refine_levels<P: Primvar>(
         .enumerate()
         .map(|(l, points)| {
             let faces = r.faces(l);
+            if !(0..faces.len()).any(|f| faces.is_hole(f)) {
+                return PolyMesh {
+                    face_sizes: faces.iter().map(|f| f.len() as u32).collect(),
+                    face_vertices: faces.vertices().to_vec(),
+                    points,
+                };
+            }
+            // Hole faces are refined but not emitted (OpenSubdiv's holes).
+            let kept = || (0..faces.len()).filter(|&f| !faces.is_hole(f));
             PolyMesh {
-                face_sizes: faces.iter().map(|f| f.len() as u32).collect(),
-                face_vertices: faces.vertices().to_vec(),
+                face_sizes: kept().map(|f| faces.face(f).len() as u32).collect(),
+                face_vertices: kept().flat_map(|f| faces.face(f).iter().copied()).collect(),
                 points,
             }
         })

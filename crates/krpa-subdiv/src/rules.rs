@@ -112,8 +112,8 @@ impl Rules for Sqrt3 {
 }
 
 impl Rules for InterpolatingSqrt3 {
-    fn table(p: &Level, _: &Refinement, _: &Crease) -> Option<WeightTable> {
-        Some(weights::interpolating_sqrt3(p))
+    fn table(p: &Level, r: &Refinement, _: &Crease) -> Option<WeightTable> {
+        Some(weights::interpolating_sqrt3(p, r.trisects()))
     }
 }
 

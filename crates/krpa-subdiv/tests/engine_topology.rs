@@ -183,7 +183,10 @@ fn splits_and_capabilities() {
             k.is_opensubdiv()
                 || matches!(
                     k,
-                    SchemeKind::Sqrt3 | SchemeKind::Butterfly | SchemeKind::Kobbelt
+                    SchemeKind::Sqrt3
+                        | SchemeKind::Butterfly
+                        | SchemeKind::Kobbelt
+                        | SchemeKind::InterpolatingSqrt3
                 ),
             "{k:?}"
         );
@@ -254,19 +257,30 @@ fn undefined_rules_are_typed_errors() {
     let (p, sizes, fv) = (0..4u32, [3u32; 4], [0, 1, 2, 0, 3, 1, 0, 2, 3, 1, 3, 2]);
     let tetra = TopologyDescriptor::new(p.len(), &sizes, &fv);
     assert!(Refiner::new(SchemeKind::Sqrt3, none, &tetra).is_ok());
-    // Kobbelt at a boundary vertex of four edges (an open fan of three quads).
+    // Kobbelt at a boundary vertex of four edges (an open fan of three quads): defined.
     let fv = [0, 1, 2, 3, 0, 3, 4, 5, 0, 5, 6, 7];
     let d = TopologyDescriptor::new(8, &[4; 3], &fv);
-    let e = Refiner::new(SchemeKind::Kobbelt, Options::default(), &d).unwrap_err();
-    assert_eq!(
-        e,
-        SubdivError::Extraordinary {
-            scheme: "Kobbelt",
-            vertex: 0,
-            valence: 4,
-            where_: "boundary",
+    assert!(Refiner::new(SchemeKind::Kobbelt, Options::default(), &d).is_ok());
+    // Holes: taken on the quad and triangle splits (Kobbelt, butterfly), refused on the
+    // sqrt(3) and dual splits, whose child faces straddle parent faces.
+    for k in SchemeKind::ALL.into_iter().filter(|k| !k.is_opensubdiv()) {
+        let open = if k.required_face_size() == Some(4) {
+            &quad
+        } else {
+            &tri
+        };
+        let holed = open.with_holes(&[0]);
+        let r = Refiner::new(k, Options::default(), &holed);
+        if matches!(k, SchemeKind::Kobbelt | SchemeKind::Butterfly) {
+            assert!(r.is_ok(), "{k:?}");
+        } else {
+            assert_eq!(
+                r.unwrap_err(),
+                SubdivError::TagsNotSupported { scheme: k.name() },
+                "{k:?}"
+            );
         }
-    );
+    }
     // Every scheme's weights are on the engine: butterfly keeps the corners of one triangle
     // and puts each edge point at the four-point rule of the boundary polygon (the mean
     // of the edge's ends there).

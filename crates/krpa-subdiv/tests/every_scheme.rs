@@ -61,8 +61,10 @@ fn quad_net() -> BoxedStrategy<MeshSoup> {
 /// The meshes a scheme is defined on.
 fn meshes(scheme: SchemeKind) -> BoxedStrategy<MeshSoup> {
     match scheme {
-        SchemeKind::Loop | SchemeKind::Sqrt3 | SchemeKind::Butterfly => tri_shape(),
-        SchemeKind::InterpolatingSqrt3 => strategies::closed_tri_shape(),
+        SchemeKind::Loop
+        | SchemeKind::Sqrt3
+        | SchemeKind::Butterfly
+        | SchemeKind::InterpolatingSqrt3 => tri_shape(),
         SchemeKind::Kobbelt => quad_net(),
         _ => any_shape(),
     }
@@ -325,6 +327,7 @@ fn every_scheme_has_checked_limits() {
         (SchemeKind::Sqrt3, shapes::octahedron()),
         (SchemeKind::Sqrt3, shapes::tri_grid(3, 3)),
         (SchemeKind::InterpolatingSqrt3, shapes::octahedron()),
+        (SchemeKind::InterpolatingSqrt3, shapes::tri_grid(3, 3)),
         (SchemeKind::DooSabin, shapes::cube()),
         (SchemeKind::MidEdge, shapes::cube()),
         (SchemeKind::Butterfly, shapes::octahedron()),

@@ -167,27 +167,6 @@ fn face_points_do_not_depend_on_the_direction() {
 
 #[test]
 fn errors_name_the_element() {
-    // An L of three quads: the concave corner is a boundary vertex with three faces.
-    let g = shapes::grid(2, 2);
-    let l = MeshSoup::new(
-        g.positions.clone(),
-        vec![4; 3],
-        g.face_indices[..12].to_vec(),
-    )
-    .unwrap();
-    let e = run(kobbelt, &l, 1).unwrap_err();
-    assert!(
-        matches!(
-            e,
-            SubdivError::Extraordinary {
-                scheme: "Kobbelt",
-                vertex: 4,
-                valence: 4,
-                where_: "boundary",
-            }
-        ),
-        "{e}"
-    );
     let e = run(kobbelt, &shapes::tetrahedron(), 1).unwrap_err();
     assert_eq!(
         e,
@@ -333,5 +312,189 @@ fn closed_and_open_extraordinary_meshes_refine() {
         let l = run(kobbelt, &shapes::fan(v, true), 2).unwrap();
         assert!(splits::keeps_points(&l[0], &l[2]));
         assert_eq!(euler(&l[2]), euler(&shapes::fan(v, true)));
+    }
+}
+
+/// `k` sectors of `m x m` quads fanned around a boundary centre, sector `s` spanning the
+/// unit vectors at angles `s alpha` and `(s + 1) alpha` (ids: centre 0, the `k + 1` rays,
+/// then each sector's inner vertices), heights `f(x, y)`. With `alpha = pi / 2` and `k = 3`
+/// this is a planar L: a regular grid with a concave corner.
+fn open_star(k: u32, m: u32, alpha: f64, f: impl Fn(f64, f64) -> f64) -> MeshSoup {
+    let id = move |s: u32, i: u32, j: u32| -> u32 {
+        if i == 0 && j == 0 {
+            0
+        } else if j == 0 {
+            1 + s * m + (i - 1)
+        } else if i == 0 {
+            1 + (s + 1) * m + (j - 1)
+        } else {
+            1 + (k + 1) * m + s * m * m + (i - 1) * m + (j - 1)
+        }
+    };
+    let nv = (1 + (k + 1) * m + k * m * m) as usize;
+    let mut p = vec![[f64::NAN; 3]; nv];
+    let e = |s: u32| ((f64::from(s) * alpha).cos(), (f64::from(s) * alpha).sin());
+    let mut fv = Vec::new();
+    for s in 0..k {
+        let (e0, e1) = (e(s), e(s + 1));
+        for i in 0..=m {
+            for j in 0..=m {
+                let (a, b) = (f64::from(i), f64::from(j));
+                let (x, y) = (a * e0.0 + b * e1.0, a * e0.1 + b * e1.1);
+                p[id(s, i, j) as usize] = [x, y, f(x, y)];
+                if i < m && j < m {
+                    fv.extend([
+                        id(s, i, j),
+                        id(s, i + 1, j),
+                        id(s, i + 1, j + 1),
+                        id(s, i, j + 1),
+                    ]);
+                }
+            }
+        }
+    }
+    let faces = fv.len() / 4;
+    MeshSoup::new(p, vec![4; faces], fv).unwrap()
+}
+
+/// Kobbelt's rule at extraordinary boundary vertices (a boundary centre of 3 to 6 faces,
+/// 4 to 7 edges; derived in `krpa_subdiv::kobbelt`'s documentation): the refinement
+/// interpolates every old vertex; on the regular part (sector 0, two rings away from the
+/// centre and the boundary) edge and face points reproduce a cubic; and the boundary
+/// through the centre (from the far end of ray 0 in to the centre and out along ray `k`,
+/// both ends corners of the net) is krpa-curve's open four-point curve of that polygon,
+/// to 1e-12, after one and two steps.
+#[test]
+fn extraordinary_boundary_vertices_interpolate_reproduce_cubics_and_follow_the_curve() {
+    let m = 8;
+    for (k, alpha) in [
+        (3, std::f64::consts::FRAC_PI_2),
+        (4, 1.3),
+        (5, 1.1),
+        (6, 0.9),
+    ] {
+        let soup = open_star(k, m, alpha, cubic);
+        let l = run(kobbelt, &soup, 2).unwrap();
+        assert!(splits::keeps_points(&l[0], &l[1]) && splits::keeps_points(&l[1], &l[2]));
+        let p1 = &l[1].positions;
+        let e1 = (alpha.cos(), alpha.sin());
+        let xy = |a: f64, b: f64| (a + b * e1.0, b * e1.1);
+        let mut checked = 0;
+        for i in 2..=m - 3 {
+            for j in 2..=m - 3 {
+                let (i, j) = (f64::from(i), f64::from(j));
+                for (a, b) in [(i + 0.5, j), (j, i + 0.5), (i + 0.5, j + 0.5)] {
+                    let (x, y) = xy(a, b);
+                    let q =
+                        at(p1, x, y).unwrap_or_else(|| panic!("k = {k}: no point at ({a}, {b})"));
+                    assert!((q[2] - cubic(x, y)).abs() < 1e-9, "k = {k} at ({a}, {b})");
+                    checked += 1;
+                }
+            }
+        }
+        assert_eq!(checked, 3 * (m - 4) * (m - 4));
+        // The boundary polygon through the centre: ray 0 inwards, the centre, ray k outwards.
+        let ray = |s: u32, i: u32| soup.positions[(1 + s * m + (i - 1)) as usize];
+        let mut polygon: Vec<[f64; 3]> = (1..=m).rev().map(|i| ray(0, i)).collect();
+        polygon.push(soup.positions[0]);
+        polygon.extend((1..=m).map(|i| ray(k, i)));
+        for levels in 1..=2 {
+            let want = four_point_subdivision(
+                &polygon,
+                PolygonKind::Open,
+                FOUR_POINT_DEFAULT_TENSION,
+                levels,
+            )
+            .unwrap();
+            for (n, w) in want.iter().enumerate() {
+                let near = l[levels]
+                    .positions
+                    .iter()
+                    .map(|q| (0..3).map(|c| (q[c] - w[c]).abs()).fold(0.0, f64::max))
+                    .fold(f64::INFINITY, f64::min);
+                assert!(
+                    near < 1e-12,
+                    "k = {k}, level {levels}: curve point {n} off by {near}"
+                );
+            }
+        }
+    }
+}
+
+/// Refines `s` (its hole tags applied or not) by `scheme` through the engine: the refiner
+/// and every level's points.
+fn holed_run(
+    scheme: krpa_scheme::SchemeKind,
+    s: &MeshSoup,
+    holes: bool,
+    levels: usize,
+) -> (krpa_subdiv::Refiner, Vec<Vec<[f64; 3]>>) {
+    let none: &[u32] = &[];
+    let d = krpa_subdiv::TopologyDescriptor::new(s.num_vertices(), &s.face_sizes, &s.face_indices)
+        .with_holes(if holes { &s.holes } else { none });
+    let mut r = krpa_subdiv::Refiner::new(scheme, krpa_scheme::Options::default(), &d).unwrap();
+    r.refine_uniform(levels).unwrap();
+    let p = krpa_subdiv::PrimvarRefiner::new(&r)
+        .interpolate_all(&s.positions)
+        .unwrap();
+    (r, p)
+}
+
+/// Holes (OpenSubdiv's): a hole face is refined as if it were there, so every point equals
+/// the refinement without holes bit for bit, its `4^l` child faces at level `l` are flagged
+/// holes and no other face is, and `kobbelt()` leaves exactly those faces out.
+fn holes_are_refined_and_left_out(
+    scheme: krpa_scheme::SchemeKind,
+    s: &MeshSoup,
+    levels: usize,
+) -> Result<(), TestCaseError> {
+    let (r, p) = holed_run(scheme, s, true, levels);
+    let (r0, p0) = holed_run(scheme, s, false, levels);
+    prop_assert_eq!(&p, &p0);
+    for l in 0..=levels {
+        let (f, f0) = (r.faces(l), r0.faces(l));
+        prop_assert_eq!(f.len(), f0.len());
+        let flagged = (0..f.len()).filter(|&i| f.is_hole(i)).count();
+        prop_assert_eq!(flagged, s.holes.len() * 4usize.pow(l as u32));
+        for i in 0..f.len() {
+            prop_assert_eq!(f.face(i), f0.face(i));
+            let parent = r.base_faces(l).unwrap()[i];
+            prop_assert_eq!(f.is_hole(i), s.holes.contains(&parent));
+        }
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// Kobbelt on grids with holes (see `holes_are_refined_and_left_out`), and the one-call
+    /// function leaves the hole faces out.
+    #[test]
+    fn kobbelt_refines_holes(s in strategies::grid_with_holes(), levels in 1usize..=3) {
+        holes_are_refined_and_left_out(krpa_scheme::SchemeKind::Kobbelt, &s, levels)?;
+        let d = krpa_subdiv::TopologyDescriptor::new(s.num_vertices(), &s.face_sizes, &s.face_indices)
+            .with_holes(&s.holes);
+        let out = kobbelt(&d, &s.positions, levels).unwrap();
+        let all = run(kobbelt, &s, levels).unwrap();
+        prop_assert_eq!(
+            out[levels].num_faces(),
+            all[levels].num_faces() - s.holes.len() * 4usize.pow(levels as u32)
+        );
+        prop_assert_eq!(&out[levels].points, &all[levels].positions);
+    }
+
+    /// Butterfly on the same grids triangulated (both triangles of a hole quad are holes).
+    #[test]
+    fn butterfly_refines_holes(s in strategies::grid_with_holes(), levels in 1usize..=3) {
+        let mut t = s.clone();
+        t.face_indices = s
+            .face_indices
+            .chunks(4)
+            .flat_map(|q| [q[0], q[1], q[2], q[0], q[2], q[3]])
+            .collect();
+        t.face_sizes = vec![3; 2 * s.face_sizes.len()];
+        t.holes = s.holes.iter().flat_map(|&f| [2 * f, 2 * f + 1]).collect();
+        holes_are_refined_and_left_out(krpa_scheme::SchemeKind::Butterfly, &t, levels)?;
     }
 }

@@ -414,13 +414,14 @@ pub(crate) fn half_of(p: &Level, r: &Refinement, e: usize, v: u32) -> u32 {
 }
 
 /// Checks that the rules of `scheme` are defined on base level `p` of descriptor `d`: for
-/// the schemes beyond OpenSubdiv's, no holes and, unless the scheme
+/// the schemes beyond OpenSubdiv's, no holes except on the quad and triangle splits
+/// (Kobbelt, butterfly), no boundary mode none on an open mesh and, unless the scheme
 /// [`supports_creases`](SchemeKind::supports_creases), no positive sharpness
 /// ([`SubdivError::TagsNotSupported`]), no vertex twice in a face, every edge in at most two
 /// faces of opposite directions, one fan per vertex (the mid-edge split makes pinched
 /// boundary vertices, which it accepts), interior valence at least 3 where the rule needs a
-/// ring (Doo-Sabin, mid-edge, butterfly) and, for Kobbelt, quads with regular boundary
-/// vertices (two or three edges) and interior valence at least 3.
+/// ring (Doo-Sabin, mid-edge, butterfly) and, for Kobbelt, interior valence at least 3
+/// (boundary vertices of any valence are defined).
 ///
 /// # Errors
 /// The [`SubdivError`] naming the first element where the rule is not defined.
@@ -437,9 +438,24 @@ pub(crate) fn check_defined(
         .iter()
         .chain(d.corner_sharpness)
         .any(|&s| s > 0.0);
+    // Hole tags: on the quad and triangle splits (Kobbelt, butterfly) every child face lies
+    // in one parent face, so a hole is refined as OpenSubdiv refines it (its points by the
+    // rules as if it were there, its child faces flagged holes and not emitted). The sqrt(3)
+    // split's flipped-edge triangles and the dual splits' edge and vertex faces straddle
+    // several parent faces, so a hole's region is no union of child faces: refused.
+    let holes_defined = matches!(scheme.split(), Split::ToQuads | Split::ToTriangles);
+    let mut tagged = vec![false; p.num_faces()];
+    for &f in d.holes {
+        if let Some(t) = tagged.get_mut(f as usize) {
+            *t = true;
+        }
+    }
     // Boundary mode none makes the faces at the boundary holes (`Level`'s tags), which these
-    // schemes' weight tables do not skip: refused as hole tags are.
-    if (sharp && !scheme.supports_creases()) || !d.holes.is_empty() || p.face_holes.contains(&true)
+    // schemes' rules do not have (they refine every boundary as edge-only does): refused.
+    let boundary_none = p.face_holes.iter().zip(&tagged).any(|(&h, &t)| h && !t);
+    if (sharp && !scheme.supports_creases())
+        || (!d.holes.is_empty() && !holes_defined)
+        || boundary_none
     {
         return Err(SubdivError::TagsNotSupported {
             scheme: scheme.name(),
@@ -479,14 +495,6 @@ pub(crate) fn check_defined(
             return Err(SubdivError::NonManifoldVertex { vertex: v as u32 });
         }
     }
-    if scheme == SchemeKind::InterpolatingSqrt3
-        && let Some(v) = (0..p.num_vertices()).find(|&v| p.is_vertex_boundary(v))
-    {
-        return Err(SubdivError::Boundary {
-            what: "interpolating sqrt(3) refinement",
-            vertex: v as u32,
-        });
-    }
     let ring_rule = matches!(
         scheme,
         SchemeKind::DooSabin | SchemeKind::MidEdge | SchemeKind::Butterfly
@@ -502,25 +510,16 @@ pub(crate) fn check_defined(
         }
     }
     if scheme == SchemeKind::Kobbelt {
-        for v in 0..p.num_vertices() {
-            let (faces, edges) = (p.vertex_faces(v).len(), p.vertex_edges(v).len());
-            if faces == 0 {
-                continue;
-            }
-            let boundary = faces != edges;
-            // Two or three edges on the boundary (a corner or a boundary vertex of the
-            // net); inside any valence from 3 (Kobbelt's virtual points).
-            let regular = if boundary {
-                edges == 2 || edges == 3
-            } else {
-                edges >= 3
-            };
-            if !regular {
+        for v in dual::interior_vertices(p) {
+            // Inside any valence from 3 (Kobbelt's virtual points); on the boundary any
+            // valence (the grid lines into the interior end there).
+            let edges = p.vertex_edges(v).len();
+            if edges < 3 {
                 return Err(SubdivError::Extraordinary {
                     scheme: scheme.name(),
                     vertex: v as u32,
                     valence: edges,
-                    where_: if boundary { "boundary" } else { "interior" },
+                    where_: "interior",
                 });
             }
         }

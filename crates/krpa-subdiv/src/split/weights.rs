@@ -562,8 +562,17 @@ pub(crate) fn kobbelt(p: &Level, r: &Refinement, crease: &Crease) -> WeightTable
         edge_rows.push(&terms);
         rows.push(r.edge_child_vertex(e), &terms);
     }
+    // An extraordinary vertex in the net: interior of valence other than 4, or on the
+    // boundary with more than two faces (more than three edges).
     let extraordinary = (0..p.num_vertices()).any(|v| {
-        !p.vertex_faces(v).is_empty() && !p.is_vertex_boundary(v) && p.vertex_edges(v).len() != 4
+        let (faces, edges) = (p.vertex_faces(v).len(), p.vertex_edges(v).len());
+        // not a weight: the regular valences
+        faces > 0
+            && if p.is_vertex_boundary(v) {
+                edges > 3
+            } else {
+                edges != 4
+            }
     });
     // Edge-point terms: (parent edge, weight), expanded at the end.
     let mut across: Vec<(u32, f64)> = Vec::new();
@@ -762,13 +771,125 @@ pub(crate) fn sqrt3(p: &Level, trisect: bool) -> WeightTable {
     t
 }
 
-/// The interpolating sqrt(3) scheme of Labsik and Greiner (2000; the rules of
-/// [`crate::interpolating_sqrt3`], on closed meshes): old vertices kept, the new vertex of a
-/// face from its corners' rings, [`InterpolatingSqrt3::REGULAR`] when all three corners
-/// have valence 6, else the mean of [`InterpolatingSqrt3::corner_weights`] over the
-/// irregular corners. A corner's ring runs counter-clockwise from the face's corner before
-/// it, so the face lies between its last and first neighbour.
-pub(crate) fn interpolating_sqrt3(p: &Level) -> WeightTable {
+/// A half-edge of a triangle mesh seen as OpenMesh sees it, with crease edges as
+/// boundaries: `a -> b` inside face `f`, or, with `outside`, the outer side of the cut edge
+/// `(a, b)` whose inner half-edge `b -> a` lies in face `f` (a boundary edge, or one side of
+/// a crease of sharpness at least 1: [`is_crease`](super::sqrt3::is_crease)).
+#[derive(Clone, Copy, Debug)]
+struct HalfEdge {
+    f: u32,
+    a: u32,
+    b: u32,
+    outside: bool,
+}
+
+/// Half-edge walks on a parent level of triangles, cut along its crease edges (see
+/// [`HalfEdge`]); the cut edges bound the fans of the vertices on them.
+struct Walk<'a> {
+    p: &'a Level,
+}
+
+impl Walk<'_> {
+    /// The edge of face `f` from corner vertex `a` (the face's edge leaving `a`).
+    fn edge_from(&self, f: usize, a: u32) -> usize {
+        let r = range(&self.p.face_offsets, f);
+        let c = r
+            .clone()
+            .find(|&c| self.p.face_verts[c] == a)
+            .unwrap_or(r.start);
+        self.p.face_edges[c] as usize
+    }
+    /// The corner of triangle `f` after `a` (`step` 1) or before it (`step` 2).
+    fn corner(&self, f: usize, a: u32, step: usize) -> u32 {
+        let vs = self.p.face_vertices(f);
+        let i = vs.iter().position(|&x| x == a).unwrap_or(0);
+        vs[(i + step) % vs.len()]
+    }
+    fn inside(f: usize, a: u32, b: u32) -> HalfEdge {
+        HalfEdge {
+            f: f as u32,
+            a,
+            b,
+            outside: false,
+        }
+    }
+    fn opposite(&self, h: HalfEdge) -> HalfEdge {
+        if h.outside {
+            return Self::inside(h.f as usize, h.b, h.a);
+        }
+        let f = h.f as usize;
+        let e = self.edge_from(f, h.a);
+        match face_across(self.p, e, f).filter(|_| !super::sqrt3::is_crease(self.p, e)) {
+            Some(g) => Self::inside(g, h.b, h.a),
+            None => HalfEdge {
+                f: h.f,
+                a: h.b,
+                b: h.a,
+                outside: true,
+            },
+        }
+    }
+    /// Around vertex `v` from face `g` (position `k` in its fan), the first cut edge met
+    /// turning counter-clockwise (`forward`, through the faces' trailing edges) or clockwise
+    /// (through their leading edges): the edge's other end and the face beside it.
+    fn fan_end(&self, v: u32, g: u32, forward: bool) -> (u32, u32) {
+        let p = self.p;
+        let (faces, edges) = (p.vertex_faces(v as usize), p.vertex_edges(v as usize));
+        let (nf, ne) = (faces.len(), edges.len());
+        let mut k = faces.iter().position(|&x| x == g).unwrap_or(0);
+        for _ in 0..ne {
+            // Face k lies between edges k (leading) and k + 1 (trailing).
+            let j = if forward { (k + 1) % ne } else { k };
+            let e = edges[j] as usize;
+            if super::sqrt3::is_crease(p, e) || nf == 0 {
+                return (other_end(p, e as u32, v), faces[k]);
+            }
+            k = if forward { j % nf } else { (k + nf - 1) % nf };
+        }
+        (v, g)
+    }
+    fn next(&self, h: HalfEdge) -> HalfEdge {
+        if !h.outside {
+            return Self::inside(h.f as usize, h.b, self.corner(h.f as usize, h.b, 1));
+        }
+        // The inner half-edge b -> a leads at b; the fan of b turns from it to the next cut.
+        let (c, g) = self.fan_end(h.b, h.f, true);
+        HalfEdge {
+            f: g,
+            a: h.b,
+            b: c,
+            outside: true,
+        }
+    }
+    fn prev(&self, h: HalfEdge) -> HalfEdge {
+        if !h.outside {
+            return Self::inside(h.f as usize, self.corner(h.f as usize, h.a, 2), h.a);
+        }
+        // The inner half-edge b -> a trails at a; the fan of a turns back to the next cut.
+        let (w, g) = self.fan_end(h.a, h.f, false);
+        HalfEdge {
+            f: g,
+            a: w,
+            b: h.a,
+            outside: true,
+        }
+    }
+}
+
+/// The interpolating sqrt(3) scheme of Labsik and Greiner (2000) on the sqrt(3) split (the
+/// numbering of [`super::sqrt3`]), with boundaries and crease edges of sharpness at least 1
+/// (the split's [`is_crease`](super::sqrt3::is_crease)) refined by the paper's boundary
+/// rules, as OpenMesh's `InterpolatingSqrt3LGT` applies them: old vertices kept; in a
+/// step that keeps the creases each face gets a point, by
+/// [`InterpolatingSqrt3::BOUNDARY_FACE_ALONE`], [`InterpolatingSqrt3::BOUNDARY_FACE_EAR`] or
+/// [`InterpolatingSqrt3::BOUNDARY_FACE_EDGE`] (the apex's corner stencil when it is an
+/// extraordinary interior vertex) for faces with three, two or one crease edges; in a
+/// trisecting step a crease edge gets its two points by the ternary four-point rule
+/// [`InterpolatingSqrt3::BOUNDARY_EDGE`] on its crease chain (a phantom point
+/// [`InterpolatingSqrt3::END_EXTRAPOLATION`] beyond a chain's end), and its faces no point;
+/// every other face by [`interior_face`].
+pub(crate) fn interpolating_sqrt3(p: &Level, trisect: bool) -> WeightTable {
+    use super::sqrt3::is_crease;
     let mut t = WeightTable {
         offsets: vec![0],
         ..WeightTable::default()
@@ -776,42 +897,163 @@ pub(crate) fn interpolating_sqrt3(p: &Level) -> WeightTable {
     for v in 0..p.num_vertices() {
         t.push(&[(v as u32, 1.0)]); // not a weight: kept
     }
-    let (mut terms, mut ring, mut ring_w) = (Vec::new(), Vec::new(), Vec::new());
-    let [wc, wa, wb] = InterpolatingSqrt3::REGULAR;
-    let regular = |v: u32| p.vertex_edges(v as usize).len() == 6; // not a weight: a valence
+    let walk = Walk { p };
+    let (mut terms, mut ring_w) = (Vec::new(), Vec::new());
+    let [e0, e1, e2, e3] = InterpolatingSqrt3::BOUNDARY_EDGE;
+    let [x0, x1] = InterpolatingSqrt3::END_EXTRAPOLATION;
+    // The point beyond u on the crease chain of edge (u, w), times `f`.
+    let beyond = |u: u32, w: u32, f: f64, terms: &mut Vec<(u32, f64)>| match crease_beyond(p, u, w)
+    {
+        Some(x) => terms.push((x, f)),
+        None => terms.extend_from_slice(&[(u, x0 * f), (w, x1 * f)]),
+    };
     for f in 0..p.num_faces() {
+        let fe = p.face_edges(f);
+        let cuts = fe.iter().filter(|&&e| is_crease(p, e as usize)).count();
         terms.clear();
-        let corners = p.face_vertices(f);
-        let irregular = corners.iter().filter(|&&v| !regular(v)).count();
-        // not a weight: the mean over the irregular corners
-        let share = 1.0 / irregular.max(1) as f64;
-        for &v in corners {
-            if irregular > 0 && regular(v) {
+        if cuts == 0 {
+            interior_face(p, &walk, f, &mut terms, &mut ring_w);
+            t.push(&terms);
+            continue;
+        }
+        let vs = p.face_vertices(f);
+        if trisect {
+            // One crease edge (the split refuses more); its first face owns its two points.
+            let Some(k) = fe.iter().position(|&e| is_crease(p, e as usize)) else {
+                continue;
+            };
+            if edge_corners(p, fe[k] as usize).0 != f {
                 continue;
             }
-            // The ring of v from the corner before it in f.
-            let at = p
-                .vertex_faces(v as usize)
-                .iter()
-                .position(|&g| g as usize == f);
-            let edges = p.vertex_edges(v as usize);
-            let n = edges.len();
-            ring.clear();
-            let k = at.unwrap_or(0);
-            ring.extend((0..n).map(|j| other_end(p, edges[(k + 1 + j) % n], v)));
-            if irregular == 0 {
-                // Corner v, the vertex across the edge from the corner before it, and the
-                // two neighbours of v beyond that one.
-                terms.extend_from_slice(&[(v, wc), (ring[1], wa), (ring[2], wb), (ring[3], wb)]);
-            } else {
-                let centre = InterpolatingSqrt3::corner_weights(n, &mut ring_w);
-                terms.push((v, share * centre));
-                terms.extend(ring.iter().zip(&ring_w).map(|(&x, &w)| (x, share * w)));
+            let (u, w) = (vs[k], vs[(k + 1) % 3]);
+            for (a, b) in [(u, w), (w, u)] {
+                terms.clear();
+                beyond(a, b, e0, &mut terms);
+                terms.extend_from_slice(&[(a, e1), (b, e2)]);
+                beyond(b, a, e3, &mut terms);
+                t.push(&terms);
+            }
+            continue;
+        }
+        match cuts {
+            3 => {
+                let w = InterpolatingSqrt3::BOUNDARY_FACE_ALONE;
+                terms.extend(vs.iter().zip(w).map(|(&v, w)| (v, w)));
+            }
+            2 => {
+                // The tip: the corner between the two crease edges.
+                let k = (0..3)
+                    .find(|&k| {
+                        is_crease(p, fe[k] as usize) && is_crease(p, fe[(k + 1) % 3] as usize)
+                    })
+                    .unwrap_or(0);
+                let (a, b, c) = (vs[k], vs[(k + 1) % 3], vs[(k + 2) % 3]);
+                let inner = walk.opposite(Walk::inside(f, c, a));
+                let d = walk.next(inner).b;
+                let [wt, wo, wd] = InterpolatingSqrt3::BOUNDARY_FACE_EAR;
+                terms.extend_from_slice(&[(b, wt), (c, wo), (a, wo), (d, wd)]);
+            }
+            _ => {
+                let k = (0..3).find(|&k| is_crease(p, fe[k] as usize)).unwrap_or(0);
+                let (a, b, c) = (vs[k], vs[(k + 1) % 3], vs[(k + 2) % 3]);
+                if ordinary(p, c) {
+                    let far = |x: u32, y: u32| walk.next(walk.opposite(Walk::inside(f, x, y))).b;
+                    let [wc, wab, wde] = InterpolatingSqrt3::BOUNDARY_FACE_EDGE;
+                    terms.extend_from_slice(&[
+                        (c, wc),
+                        (b, wab),
+                        (a, wab),
+                        (far(b, c), wde),
+                        (far(c, a), wde),
+                    ]);
+                } else {
+                    corner_terms(p, f, c, 1.0, &mut terms, &mut ring_w); // not a weight: one corner
+                }
             }
         }
         t.push(&terms);
     }
     t
+}
+
+/// Whether corner `v` takes no stencil of its own in the face points of its faces: valence 6
+/// or on a boundary or crease (a boundary vertex or two crease edges), as OpenMesh counts
+/// a boundary vertex regular.
+fn ordinary(p: &Level, v: u32) -> bool {
+    let edges = p.vertex_edges(v as usize);
+    // not a weight: the regular valence, and two crease edges
+    edges.len() == 6
+        || p.is_vertex_boundary(v as usize)
+        || edges
+            .iter()
+            .filter(|&&e| super::sqrt3::is_crease(p, e as usize))
+            .count()
+            >= 2
+}
+
+/// The extraordinary corner stencil of corner `v` of face `f`
+/// ([`InterpolatingSqrt3::corner_weights`]), times `share`: its ring runs counter-clockwise
+/// from the face's corner before `v`, so the face lies between its last and first neighbour.
+fn corner_terms(
+    p: &Level,
+    f: usize,
+    v: u32,
+    share: f64,
+    terms: &mut Vec<(u32, f64)>,
+    ring_w: &mut Vec<f64>,
+) {
+    let k = p
+        .vertex_faces(v as usize)
+        .iter()
+        .position(|&g| g as usize == f)
+        .unwrap_or(0);
+    let edges = p.vertex_edges(v as usize);
+    let n = edges.len();
+    let centre = InterpolatingSqrt3::corner_weights(n, ring_w);
+    terms.push((v, share * centre));
+    terms.extend(
+        (0..n)
+            .map(|j| other_end(p, edges[(k + 1 + j) % n], v))
+            .zip(ring_w.iter())
+            .map(|(x, &w)| (x, share * w)),
+    );
+}
+
+/// The point of face `f` with no crease edge: [`InterpolatingSqrt3::REGULAR`] when all three
+/// corners are [`ordinary`] (each corner `v` with the vertex across the edge from the corner
+/// before it and the next two vertices turning on around `v`, along the boundary or crease
+/// where the fan of `v` ends there, as OpenMesh's half-edge walk goes), else the mean of
+/// [`InterpolatingSqrt3::corner_weights`] over the other corners.
+fn interior_face(
+    p: &Level,
+    walk: &Walk<'_>,
+    f: usize,
+    terms: &mut Vec<(u32, f64)>,
+    ring_w: &mut Vec<f64>,
+) {
+    let corners = p.face_vertices(f);
+    let irregular = corners.iter().filter(|&&v| !ordinary(p, v)).count();
+    if irregular == 0 {
+        let [wc, wa, wb] = InterpolatingSqrt3::REGULAR;
+        for i in 0..3 {
+            let (u, v) = (corners[(i + 2) % 3], corners[i]);
+            terms.push((v, wc));
+            let mut h = walk.opposite(Walk::inside(f, u, v));
+            terms.push((walk.next(h).b, wa));
+            for _ in 0..2 {
+                h = walk.opposite(walk.prev(h));
+                terms.push((walk.next(h).b, wb));
+            }
+        }
+        return;
+    }
+    // not a weight: the mean over the irregular corners
+    let share = 1.0 / irregular as f64;
+    for &v in corners {
+        if !ordinary(p, v) {
+            corner_terms(p, f, v, share, terms, ring_w);
+        }
+    }
 }
 
 /// Doo and Sabin's corner points (a child vertex per parent corner).
