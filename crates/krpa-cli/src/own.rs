@@ -1,7 +1,8 @@
 //! The six schemes beyond OpenSubdiv's (sqrt(3), Doo-Sabin, modified butterfly, mid-edge,
 //! Kobbelt, interpolating sqrt(3)), refined by krpa-subdiv's engine (`Refiner` and
 //! `PrimvarRefiner`, in parallel on the `--threads` pool): creases and corners for sqrt(3),
-//! butterfly and kobbelt (the schemes whose `SchemeKind::supports_creases`), no holes or
+//! butterfly, kobbelt and interpolating sqrt(3) (the schemes whose
+//! `SchemeKind::supports_creases`), no holes or
 //! boundary modes beyond edge-only; limit positions (the library's) for the primal schemes,
 //! not for the dual ones.
 
@@ -86,8 +87,8 @@ fn nanos(t: Instant) -> u64 {
 ///
 /// # Errors
 /// Bad input (exit 3) for a mesh the scheme rejects (non-triangles for sqrt3 and butterfly,
-/// non-quads, boundary vertices of other than two or three edges and interior vertices of
-/// valence below 3 for kobbelt, a boundary for interpolating-sqrt3, non-manifold meshes, interior vertices of valence 2 for the
+/// non-quads and interior vertices of
+/// valence below 3 for kobbelt, non-manifold meshes, interior vertices of valence 2 for the
 /// dual schemes, holes), for a run whose estimated memory passes `budget`, and with
 /// `limit` for a vertex without a limit rule (sqrt(3): an interior vertex of a boundary
 /// face when the last level is odd).

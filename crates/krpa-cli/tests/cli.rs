@@ -422,6 +422,11 @@ fn own_split_schemes_equal_the_library() {
             SchemeKind::InterpolatingSqrt3,
         ),
         (
+            "interpolating-sqrt3",
+            grid_tris.as_str(),
+            SchemeKind::InterpolatingSqrt3,
+        ),
+        (
             "butterfly",
             "osd-shapes/loop_cube.obj",
             SchemeKind::Butterfly,
@@ -484,7 +489,7 @@ fn own_split_schemes_equal_the_library() {
         assert_eq!(stats["input"]["vertices"], p.len());
         checked += 1;
     }
-    assert_eq!(checked, 8);
+    assert_eq!(checked, 9);
     // Crease tags: one warning, then the same result as without them.
     let out = dir.path().join("creased.obj");
     let o = krpa(&[
@@ -577,24 +582,6 @@ fn own_split_schemes_equal_the_library() {
     assert_bad_input(&o, "sqrt3 limit of an open mesh at an odd level");
     assert!(
         stderr(&o).contains("no limit position at vertex"),
-        "{}",
-        stderr(&o)
-    );
-    // Interpolating sqrt(3) has no boundary rule on the engine yet: an open mesh is bad
-    // input naming a boundary vertex.
-    let o = krpa(&[
-        "subdivide",
-        "--scheme",
-        "interpolating-sqrt3",
-        "--levels",
-        "1",
-        &grid_tris,
-        "-o",
-        limit.to_str().expect("path"),
-    ]);
-    assert_bad_input(&o, "interpolating-sqrt3 on an open mesh");
-    assert!(
-        stderr(&o).contains("need a closed mesh, but vertex"),
         "{}",
         stderr(&o)
     );
