@@ -158,7 +158,7 @@ proptest! {
 
 #[test]
 fn ternary_four_point_counts_and_errors() {
-    let p = [[0.0, 0.0], [1.0, 0.0]];
+    let p: [V2; 2] = [[0.0, 0.0], [1.0, 0.0]];
     // Two points: a straight segment trisected.
     let r = ternary_four_point_subdivision(&p, PolygonKind::Open, 1).unwrap();
     assert_eq!(r.len(), 4);
