@@ -398,7 +398,7 @@ fn extraordinary_boundary_vertices_interpolate_reproduce_cubics_and_follow_the_c
         let mut polygon: Vec<[f64; 3]> = (1..=m).rev().map(|i| ray(0, i)).collect();
         polygon.push(soup.positions[0]);
         polygon.extend((1..=m).map(|i| ray(k, i)));
-        for levels in 1..=2 {
+        for (levels, level) in l.iter().enumerate().skip(1) {
             let want = four_point_subdivision(
                 &polygon,
                 PolygonKind::Open,
@@ -407,7 +407,7 @@ fn extraordinary_boundary_vertices_interpolate_reproduce_cubics_and_follow_the_c
             )
             .unwrap();
             for (n, w) in want.iter().enumerate() {
-                let near = l[levels]
+                let near = level
                     .positions
                     .iter()
                     .map(|q| (0..3).map(|c| (q[c] - w[c]).abs()).fold(0.0, f64::max))
