@@ -422,6 +422,11 @@ fn own_split_schemes_equal_the_library() {
             SchemeKind::InterpolatingSqrt3,
         ),
         (
+            "interpolating-sqrt3",
+            grid_tris.as_str(),
+            SchemeKind::InterpolatingSqrt3,
+        ),
+        (
             "butterfly",
             "osd-shapes/loop_cube.obj",
             SchemeKind::Butterfly,
@@ -484,9 +489,8 @@ fn own_split_schemes_equal_the_library() {
         assert_eq!(stats["input"]["vertices"], p.len());
         checked += 1;
     }
-    assert_eq!(checked, 8);
-    // Crease tags where the scheme has no crease rules (interpolating sqrt(3)): one
-    // warning, then the same result as without them.
+    assert_eq!(checked, 9);
+    // Crease tags: every scheme takes them now, so no warning that they are ignored.
     let out = dir.path().join("creased.obj");
     let o = krpa(&[
         "subdivide",
@@ -500,13 +504,7 @@ fn own_split_schemes_equal_the_library() {
     ]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     let e = stderr(&o);
-    // One warning for the tags (and those that the own schemes drop the shape's UVs and
-    // normals).
-    let others = e
-        .lines()
-        .filter(|l| !l.contains("texture coordinates") && !l.contains("normals are dropped"));
-    assert_eq!(others.count(), 1, "{e}");
-    assert!(e.contains("crease and corner tags are ignored"), "{e}");
+    assert!(!e.contains("are ignored"), "{e}");
     // --limit of an interpolating scheme: the refined points, which lie on the limit.
     let limit = dir.path().join("limit.obj");
     for (name, o) in [("plain", &out), ("limit", &limit)] {
@@ -578,24 +576,6 @@ fn own_split_schemes_equal_the_library() {
     assert_bad_input(&o, "sqrt3 limit of an open mesh at an odd level");
     assert!(
         stderr(&o).contains("no limit position at vertex"),
-        "{}",
-        stderr(&o)
-    );
-    // Interpolating sqrt(3) has no boundary rule on the engine yet: an open mesh is bad
-    // input naming a boundary vertex.
-    let o = krpa(&[
-        "subdivide",
-        "--scheme",
-        "interpolating-sqrt3",
-        "--levels",
-        "1",
-        &grid_tris,
-        "-o",
-        limit.to_str().expect("path"),
-    ]);
-    assert_bad_input(&o, "interpolating-sqrt3 on an open mesh");
-    assert!(
-        stderr(&o).contains("need a closed mesh, but vertex"),
         "{}",
         stderr(&o)
     );

@@ -412,13 +412,18 @@ impl SchemeKind {
     /// assert!(SchemeKind::Kobbelt.supports_creases());
     /// assert!(SchemeKind::DooSabin.supports_creases());
     /// assert!(SchemeKind::MidEdge.supports_creases());
-    /// assert!(!SchemeKind::InterpolatingSqrt3.supports_creases());
+    /// assert!(SchemeKind::InterpolatingSqrt3.supports_creases());
     /// ```
     pub fn supports_creases(self) -> bool {
         self.is_opensubdiv()
             || matches!(
                 self,
-                Self::Sqrt3 | Self::Butterfly | Self::Kobbelt | Self::DooSabin | Self::MidEdge
+                Self::Sqrt3
+                    | Self::Butterfly
+                    | Self::Kobbelt
+                    | Self::DooSabin
+                    | Self::MidEdge
+                    | Self::InterpolatingSqrt3
             )
     }
     /// The size of the neighbourhood that influences a point: 0 for bilinear, 1 otherwise.
