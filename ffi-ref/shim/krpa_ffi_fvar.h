@@ -29,6 +29,15 @@ int krpa_osd_fvar_refine(const krpa_topology* t, const krpa_osd_options* o,
                          const krpa_fvar_channel* c, int32_t level, int32_t limit,
                          krpa_result** out);
 
+// Bfr face-varying evaluation of the channel (Bfr::RefinerSurfaceFactory::
+// InitFaceVaryingSurface + Surface::Evaluate, double precision) at n locations (face[k],
+// u[k], v[k]) in Bfr's own face parameterisation. f[0] values, f[1] d/du, f[2] d/dv (three
+// doubles per location); i[0] 1 where the face has a face-varying surface, else 0 (holes,
+// faces without a limit: their f entries are zero).
+int krpa_osd_bfr_fvar_eval(const krpa_topology* t, const krpa_osd_options* o,
+                           const krpa_fvar_channel* c, int32_t n, const int32_t* face,
+                           const double* u, const double* v, krpa_result** out);
+
 #ifdef __cplusplus
 }
 #endif

@@ -4,6 +4,8 @@
 #include "krpa_ffi_fvar.h"
 #include "osd_common.hpp"
 
+#include <opensubdiv/bfr/refinerSurfaceFactory.h>
+#include <opensubdiv/bfr/surface.h>
 #include <opensubdiv/far/primvarRefiner.h>
 #include <opensubdiv/far/topologyDescriptor.h>
 #include <opensubdiv/far/topologyRefinerFactory.h>
@@ -118,6 +120,48 @@ extern "C" int krpa_osd_fvar_refine(const krpa_topology* t, const krpa_osd_optio
             Point3* dst = lim.data();
             pr.LimitFaceVarying(lv[level].data(), dst, 0);
             put(res.fslot(static_cast<size_t>(level) + 1), lim);
+        }
+    });
+}
+
+extern "C" int krpa_osd_bfr_fvar_eval(const krpa_topology* t, const krpa_osd_options* o,
+                                      const krpa_fvar_channel* c, int32_t n,
+                                      const int32_t* face, const double* u, const double* v,
+                                      krpa_result** out) {
+    return krpa::guarded(out, [&](krpa_result& res) {
+        if (n < 0) throw krpa::Rejected{"negative location count"};
+        if (n > 0 && (face == nullptr || u == nullptr || v == nullptr))
+            throw krpa::Rejected{"null location array"};
+        auto r = make_fvar_refiner(t, o, c);
+        Bfr::RefinerSurfaceFactory<> factory(*r);
+        Bfr::Surface<double> surface;
+        const Bfr::Surface<double>::PointDescriptor pd(3);
+        auto& P = res.fslot(0);
+        auto& Du = res.fslot(1);
+        auto& Dv = res.fslot(2);
+        auto& found = res.islot(0);
+        P.assign(3 * static_cast<size_t>(n), 0.0);
+        Du.assign(3 * static_cast<size_t>(n), 0.0);
+        Dv.assign(3 * static_cast<size_t>(n), 0.0);
+        found.assign(static_cast<size_t>(n), 0);
+        std::vector<double> patch;
+        int current = -1;
+        bool valid = false;
+        for (int32_t k = 0; k < n; ++k) {
+            if (face[k] < 0 || face[k] >= t->num_faces)
+                throw krpa::Rejected{"face " + std::to_string(face[k]) + " out of range"};
+            if (face[k] != current) {
+                current = face[k];
+                valid = factory.InitFaceVaryingSurface(current, &surface, 0) && surface.IsValid();
+                if (valid) {
+                    patch.assign(3 * static_cast<size_t>(surface.GetNumPatchPoints()), 0.0);
+                    surface.PreparePatchPoints(c->values, pd, patch.data(), pd);
+                }
+            }
+            if (!valid) continue;
+            found[k] = 1;
+            const double uv[2] = {u[k], v[k]};
+            surface.Evaluate(uv, patch.data(), pd, &P[3 * k], &Du[3 * k], &Dv[3 * k]);
         }
     });
 }

@@ -21,7 +21,7 @@
 //! assert!(levels[1].values.iter().all(|uv| (0.0..=1.0).contains(&uv[0]) && (0.0..=1.0).contains(&uv[1])));
 //! ```
 use crate::raw;
-use crate::{FfiError, Library, MeshSoup, OsdOptions};
+use crate::{Evaluation, FfiError, Library, Location, MeshSoup, OsdOptions, PointsAndTangents};
 
 const LIB: Library = Library::OpenSubdiv;
 
@@ -116,31 +116,7 @@ fn run(
     if level > 8 {
         return Err(bad(format!("fvar level {level} is above 8")));
     }
-    if channel.indices.len() != soup.face_indices.len() {
-        return Err(bad(format!(
-            "{} fvar indices for {} face-vertices",
-            channel.indices.len(),
-            soup.face_indices.len()
-        )));
-    }
-    if channel.values.len() > i32::MAX as usize {
-        return Err(bad("too many fvar values".into()));
-    }
-    if let Some(k) = channel
-        .indices
-        .iter()
-        .position(|&i| i as usize >= channel.values.len())
-    {
-        return Err(bad(format!(
-            "fvar index at face-vertex {k} is out of range"
-        )));
-    }
-    let values: Vec<f64> = channel
-        .values
-        .iter()
-        .flat_map(|v| [v[0], v[1], 0.0])
-        .collect();
-    let indices: Vec<i32> = channel.indices.iter().map(|&i| i as i32).collect();
+    let (values, indices) = marshal(soup, channel)?;
     let o = options.to_sys();
     let r = raw::fvar_refine(
         soup,
@@ -172,6 +148,37 @@ fn run(
             .map(|m| m != 0)
             .collect(),
     })
+}
+
+/// The channel's values padded to three doubles and its indices as `i32`, after checking
+/// the index count and range against the soup.
+fn marshal(soup: &MeshSoup, channel: &FVarChannel) -> Result<(Vec<f64>, Vec<i32>), FfiError> {
+    if channel.indices.len() != soup.face_indices.len() {
+        return Err(bad(format!(
+            "{} fvar indices for {} face-vertices",
+            channel.indices.len(),
+            soup.face_indices.len()
+        )));
+    }
+    if channel.values.len() > i32::MAX as usize {
+        return Err(bad("too many fvar values".into()));
+    }
+    if let Some(k) = channel
+        .indices
+        .iter()
+        .position(|&i| i as usize >= channel.values.len())
+    {
+        return Err(bad(format!(
+            "fvar index at face-vertex {k} is out of range"
+        )));
+    }
+    let values: Vec<f64> = channel
+        .values
+        .iter()
+        .flat_map(|v| [v[0], v[1], 0.0])
+        .collect();
+    let indices: Vec<i32> = channel.indices.iter().map(|&i| i as i32).collect();
+    Ok((values, indices))
 }
 
 /// Refines `soup` uniformly `level` times (0 to 8) with one face-varying channel; returns
@@ -209,4 +216,107 @@ pub fn refine_with_limit(
         });
     }
     run(soup, options, channel, level, true)
+}
+
+/// The width in tiles of Bfr's parameterisation of an `n`-gon under Catmull-Clark
+/// (`Bfr::Parameterization`, `QUAD_SUBFACES`): 2 below 5 sides, 3 below 10, else
+/// `1 + floor(sqrt(n - 1))`.
+fn udim(n: u32) -> u32 {
+    if n < 5 {
+        2
+    } else if n < 10 {
+        3
+    } else {
+        1 + ((n - 1) as f64).sqrt() as u32
+    }
+}
+
+/// Evaluates the channel's face-varying surface with OpenSubdiv's Bfr
+/// (`Bfr::RefinerSurfaceFactory::InitFaceVaryingSurface` and `Bfr::Surface::Evaluate`, in
+/// double precision) at base-face locations in Bfr's own parameterisation: the unit square
+/// on Catmull-Clark quads, the barycentric unit triangle under Loop, and on other
+/// Catmull-Clark faces the tile grid of sub-faces (`u, v >= 0` in a tile whose index is
+/// below the face size). Values are UVs (two components, zero third component of the
+/// derivatives dropped); `found` is false on faces without a face-varying surface.
+///
+/// # Errors
+/// As [`refine`] for the channel; [`FfiError::BadArgument`] for a face out of range or a
+/// location outside the face's domain; [`FfiError::Rejected`] for non-manifold soups (Bfr
+/// is only run on manifold input, as `osd::bfr_eval`) and topology OpenSubdiv refuses.
+///
+/// ```
+/// use ffi_ref::fvar::{self, FVarChannel, FVarMode};
+/// use ffi_ref::{Boundary, Location, OsdOptions};
+/// use krpa_testkit::shapes;
+/// // A constant channel on the cube evaluates to that constant.
+/// let cube = shapes::cube();
+/// let channel = FVarChannel { mode: FVarMode::None, values: vec![[0.25, 0.75]], indices: vec![0; 24] };
+/// let at = [Location { face: 2, u: 0.3, v: 0.6 }];
+/// let e = fvar::bfr_eval(&cube, &OsdOptions::catmull_clark(Boundary::EdgeOnly), &channel, &at).unwrap();
+/// assert!(e.found[0]);
+/// assert!((e.points.positions[0][0] - 0.25).abs() < 1e-12 && e.points.du[0][0].abs() < 1e-12);
+/// ```
+pub fn bfr_eval(
+    soup: &MeshSoup,
+    options: &OsdOptions,
+    channel: &FVarChannel,
+    at: &[Location],
+) -> Result<Evaluation, FfiError> {
+    soup.validate()?;
+    if let Some(defect) = soup.manifold_defect() {
+        return Err(FfiError::Rejected {
+            library: LIB,
+            message: format!(
+                "Bfr face-varying evaluation is only run on manifold input ({defect})"
+            ),
+        });
+    }
+    let (values, indices) = marshal(soup, channel)?;
+    let triangles = matches!(options.scheme, crate::Scheme::Loop);
+    let (mut face, mut u, mut v) = (Vec::new(), Vec::new(), Vec::new());
+    for (k, loc) in at.iter().enumerate() {
+        let Some(&n) = soup.face_sizes.get(loc.face as usize) else {
+            return Err(bad(format!("location {k}: face {} out of range", loc.face)));
+        };
+        let ok = loc.u >= 0.0
+            && loc.v >= 0.0
+            && loc.u.is_finite()
+            && loc.v.is_finite()
+            && if triangles {
+                loc.u + loc.v <= 1.0 + 1e-15
+            } else if n == 4 {
+                loc.u <= 1.0 && loc.v <= 1.0
+            } else {
+                let w = udim(n);
+                let (ti, tj) = (loc.u.floor() as u32, loc.v.floor() as u32);
+                ti < w && tj * w + ti < n && loc.u - ti as f64 <= 0.5 && loc.v - tj as f64 <= 0.5
+            };
+        if !ok {
+            return Err(bad(format!(
+                "location {k} {loc:?} is outside the face's domain"
+            )));
+        }
+        face.push(loc.face as i32);
+        u.push(loc.u);
+        v.push(loc.v);
+    }
+    let o = options.to_sys();
+    let r = raw::fvar_bfr_eval(
+        soup,
+        &o,
+        channel.mode.code(),
+        &values,
+        &indices,
+        &face,
+        &u,
+        &v,
+    )?;
+    Ok(Evaluation {
+        points: PointsAndTangents {
+            positions: r.points(0),
+            du: r.points(1),
+            dv: r.points(2),
+        },
+        found: r.i(0).into_iter().map(|f| f != 0).collect(),
+    })
 }

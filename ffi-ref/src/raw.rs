@@ -325,6 +325,58 @@ pub(crate) fn fvar_refine(
     })
 }
 
+/// `krpa_osd_bfr_fvar_eval` over the marshalled soup, a channel as in [`fvar_refine`] and
+/// `n` locations given as three equal-length slices.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn fvar_bfr_eval(
+    soup: &MeshSoup,
+    o: &sys::OsdOptions,
+    mode: i32,
+    values: &[f64],
+    indices: &[i32],
+    face: &[i32],
+    u: &[f64],
+    v: &[f64],
+) -> Result<RawResult, FfiError> {
+    let library = Library::OpenSubdiv;
+    let n = face.len();
+    if !values.len().is_multiple_of(3)
+        || values.len() / 3 > i32::MAX as usize
+        || u.len() != n
+        || v.len() != n
+        || n > i32::MAX as usize
+    {
+        return Err(FfiError::BadArgument {
+            library,
+            message: "fvar values must be three doubles each; one u and v per face".into(),
+        });
+    }
+    let c = sys::FVarChannel {
+        mode,
+        num_values: (values.len() / 3) as i32,
+        values: values.as_ptr(),
+        value_indices: indices.as_ptr(),
+    };
+    with_topology(library, soup, |t, out| {
+        // SAFETY: `t`, `o` and `c` point into values that live through the call; `c`'s
+        // arrays hold `num_values` values of three doubles and, as the caller checked, one
+        // index per face-vertex; `face`, `u` and `v` hold `n` entries each; the shim keeps
+        // no pointer after returning.
+        unsafe {
+            sys::krpa_osd_bfr_fvar_eval(
+                t,
+                o,
+                &c,
+                n as i32,
+                face.as_ptr(),
+                u.as_ptr(),
+                v.as_ptr(),
+                out,
+            )
+        }
+    })
+}
+
 pub(crate) mod bench {
     //! Safe wrappers of the benchmark entry points (`shim/bench.cpp`), kept apart from the
     //! oracle calls above. Every pointer points into a live Rust value for the duration of

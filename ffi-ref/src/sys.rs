@@ -130,6 +130,16 @@ unsafe extern "C" {
         limit: i32,
         out: *mut *mut KrpaResult,
     ) -> c_int;
+    pub(crate) fn krpa_osd_bfr_fvar_eval(
+        t: *const Topology,
+        o: *const OsdOptions,
+        c: *const FVarChannel,
+        n: i32,
+        face: *const i32,
+        u: *const f64,
+        v: *const f64,
+        out: *mut *mut KrpaResult,
+    ) -> c_int;
 }
 
 // ---- Benchmark entry points (shim/bench.cpp); used by `osd_bench` only. ----

@@ -4,7 +4,8 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use krpa_mesh::obj::ObjData;
-use krpa_subdiv::{EvalError, LimitPoint, LimitSurface};
+use krpa_scheme::FVarLinearInterpolation;
+use krpa_subdiv::{EvalError, FVarChannel, FaceVaryingSurface, LimitPoint, LimitSurface};
 
 use crate::meshio::{read_mesh, write_file, write_mesh};
 use crate::{Boundary, CliError, Creasing, Scheme, engine};
@@ -26,6 +27,8 @@ pub struct EvalArgs {
     pub creasing: Option<Creasing>,
     pub samples: Samples,
     pub derivatives: bool,
+    /// The face-varying mode of the texture coordinates (default: the file's tag).
+    pub fvar_mode: Option<FVarLinearInterpolation>,
     pub input: PathBuf,
     pub output: PathBuf,
 }
@@ -47,6 +50,20 @@ fn load(
     creasing: Option<Creasing>,
     input: &std::path::Path,
 ) -> Result<(LimitSurface, String), CliError> {
+    let (s, _, name) = load_with_uvs(scheme, boundary, creasing, None, input)?;
+    Ok((s, name))
+}
+
+/// [`load`], plus the face-varying surface of the file's texture coordinates (OBJ `vt`)
+/// when it has them, under `fvar_mode` (default: the file's facevaryinginterpolateboundary
+/// tag, else all).
+fn load_with_uvs(
+    scheme: Scheme,
+    boundary: Option<Boundary>,
+    creasing: Option<Creasing>,
+    fvar_mode: Option<FVarLinearInterpolation>,
+    input: &std::path::Path,
+) -> Result<(LimitSurface, Option<FaceVaryingSurface>, String), CliError> {
     let name = input.display().to_string();
     let (data, _) = read_mesh(input)?;
     let kind = engine::kind(scheme)?;
@@ -62,14 +79,37 @@ fn load(
     let options = engine::options(tags, boundary, creasing);
     let s =
         LimitSurface::new(kind, options, &d, &data.positions).map_err(|e| eval_error(&name, e))?;
-    Ok((s, name))
+    let uv = match &data.face_texcoords {
+        Some(idx) => {
+            let mode = fvar_mode.unwrap_or_else(|| krpa_subdiv::fvar_mode_from_tags(tags));
+            let c = FVarChannel::new(data.texcoords.len(), idx.clone())
+                .map_err(|e| engine::subdiv_error(&name, e))?;
+            Some(
+                FaceVaryingSurface::from_uvs(kind, options, &d, &c, mode, &data.texcoords)
+                    .map_err(|e| eval_error(&name, e))?,
+            )
+        }
+        None => None,
+    };
+    Ok((s, uv, name))
 }
 
 fn json3(out: &mut String, key: &str, p: [f64; 3]) {
     let _ = write!(out, ",\"{key}\":[{:?},{:?},{:?}]", p[0], p[1], p[2]);
 }
 
-fn json_line(face: usize, u: f64, v: f64, p: &LimitPoint, derivatives: bool) -> String {
+fn json2(out: &mut String, key: &str, p: [f64; 3]) {
+    let _ = write!(out, ",\"{key}\":[{:?},{:?}]", p[0], p[1]);
+}
+
+fn json_line(
+    face: usize,
+    u: f64,
+    v: f64,
+    p: &LimitPoint,
+    uv: Option<&LimitPoint>,
+    derivatives: bool,
+) -> String {
     let mut s = format!("{{\"face\":{face},\"u\":{u:?},\"v\":{v:?}");
     json3(&mut s, "position", p.position);
     json3(&mut s, "du", p.du);
@@ -78,6 +118,13 @@ fn json_line(face: usize, u: f64, v: f64, p: &LimitPoint, derivatives: bool) -> 
         json3(&mut s, "duu", p.duu);
         json3(&mut s, "duv", p.duv);
         json3(&mut s, "dvv", p.dvv);
+    }
+    if let Some(t) = uv {
+        json2(&mut s, "uv", t.position);
+        if derivatives {
+            json2(&mut s, "uv_du", t.du);
+            json2(&mut s, "uv_dv", t.dv);
+        }
     }
     if p.irregular {
         s.push_str(",\"irregular\":true");
@@ -88,7 +135,7 @@ fn json_line(face: usize, u: f64, v: f64, p: &LimitPoint, derivatives: bool) -> 
 
 /// `krpa eval`.
 pub fn eval(a: &EvalArgs) -> Result<(), CliError> {
-    let (s, name) = load(a.scheme, a.boundary, a.creasing, &a.input)?;
+    let (s, uv, name) = load_with_uvs(a.scheme, a.boundary, a.creasing, a.fvar_mode, &a.input)?;
     match &a.samples {
         Samples::Grid(k) => {
             let k = *k as usize;
@@ -103,6 +150,12 @@ pub fn eval(a: &EvalArgs) -> Result<(), CliError> {
                 for p in s.evaluate_grid(f, k).map_err(|e| eval_error(&name, e))? {
                     out.positions.push(p.position);
                     out.normals.push(p.normal());
+                }
+                // The texture coordinates on the same grid (the same layout).
+                if let Some(t) = &uv {
+                    for p in t.evaluate_grid(f, k).map_err(|e| eval_error(&name, e))? {
+                        out.texcoords.push([p.position[0], p.position[1]]);
+                    }
                 }
                 if a.scheme == Scheme::Loop {
                     let n = k - 1;
@@ -141,6 +194,9 @@ pub fn eval(a: &EvalArgs) -> Result<(), CliError> {
                 }
             }
             out.face_normals = Some(out.face_vertices.clone());
+            if uv.is_some() {
+                out.face_texcoords = Some(out.face_vertices.clone());
+            }
             write_with_progress(&a.output, &out)
         }
         Samples::At(path) => {
@@ -166,10 +222,13 @@ pub fn eval(a: &EvalArgs) -> Result<(), CliError> {
                 if it.next().is_some() {
                     return Err(bad());
                 }
-                let p = s
-                    .evaluate(face, u, v)
-                    .map_err(|e| eval_error(&format!("{}:{}", path.display(), n + 1), e))?;
-                out.push_str(&json_line(face, u, v, &p, a.derivatives));
+                let at = || format!("{}:{}", path.display(), n + 1);
+                let p = s.evaluate(face, u, v).map_err(|e| eval_error(&at(), e))?;
+                let t = match &uv {
+                    Some(t) => Some(t.evaluate(face, u, v).map_err(|e| eval_error(&at(), e))?),
+                    None => None,
+                };
+                out.push_str(&json_line(face, u, v, &p, t.as_ref(), a.derivatives));
             }
             write_file(&a.output, out.as_bytes())
         }

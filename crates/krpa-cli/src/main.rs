@@ -414,7 +414,7 @@ The output is the last level: its faces (hole faces stay, tagged `t hole`, as Op
     /// Evaluate the exact limit surface (Catmull-Clark or Loop) on a grid per face or at
     /// listed (face, u, v).
     #[command(
-        after_help = "--grid K: every base face with a limit surface on a K x K grid (u = i/(K-1), v = j/(K-1), i fastest), one block of vertices per face in face order (an n-gon: one K x K block per sub-face in corner order, Bfr's sub-face parameterisation), written as a mesh with each block's grid faces and exact normals (the layout of OpenSubdiv Bfr's tutorial grids). Holes and boundary faces under boundary none are skipped. --at FILE: lines `face u v` (blank lines and # comments skipped), one JSON object per line with position, du and dv (and duu, duv, dvv with --derivatives; \"irregular\": true at an extraordinary vertex, where du and dv are its limit tangents); on an n-gon (u, v) is Bfr's: sub-face k is the half-tile at (k % udim, k / udim), udim = 2 below 5 sides, 3 below 10, else 1 + floor(sqrt(n - 1)). Loop (--scheme loop): triangles, barycentric (u, v) (corner 0 at (0, 0), corner 1 at (1, 0), corner 2 at (0, 1)); --grid K gives the points i + j <= K-1 in rows of increasing j (u = i/(K-1), v = j/(K-1)), K (K + 1) / 2 per face, with the grid's triangles. A bad (face, u, v), a hole or a face without a limit is bad input (3); other schemes are not built yet (4). tessellate leaves Catmull-Clark non-quads out for now."
+        after_help = "--grid K: every base face with a limit surface on a K x K grid (u = i/(K-1), v = j/(K-1), i fastest), one block of vertices per face in face order (an n-gon: one K x K block per sub-face in corner order, Bfr's sub-face parameterisation), written as a mesh with each block's grid faces and exact normals (the layout of OpenSubdiv Bfr's tutorial grids). Holes and boundary faces under boundary none are skipped. When the input OBJ has texture coordinates (vt on every corner), they are evaluated on the same grid as face-varying data, as OpenSubdiv's Bfr does (the limit of the UV topology, seams as boundaries, --fvar-mode deciding what is linear), and written as vt with f v/vt/vn. --at FILE: lines `face u v` (blank lines and # comments skipped), one JSON object per line with position, du and dv (and duu, duv, dvv with --derivatives; \"irregular\": true at an extraordinary vertex, where du and dv are its limit tangents; \"uv\": [u, v] when the input has texture coordinates, and \"uv_du\", \"uv_dv\" with --derivatives); on an n-gon (u, v) is Bfr's: sub-face k is the half-tile at (k % udim, k / udim), udim = 2 below 5 sides, 3 below 10, else 1 + floor(sqrt(n - 1)). Loop (--scheme loop): triangles, barycentric (u, v) (corner 0 at (0, 0), corner 1 at (1, 0), corner 2 at (0, 1)); --grid K gives the points i + j <= K-1 in rows of increasing j (u = i/(K-1), v = j/(K-1)), K (K + 1) / 2 per face, with the grid's triangles. A bad (face, u, v), a hole or a face without a limit is bad input (3); other schemes are not built yet (4). tessellate leaves Catmull-Clark non-quads out for now."
     )]
     Eval {
         /// The scheme: catmull-clark or loop.
@@ -435,6 +435,12 @@ The output is the last level: its faces (hole faces stay, tagged `t hole`, as Op
         /// Also write second derivatives (with --at).
         #[arg(long)]
         derivatives: bool,
+        /// Interpolation of the texture coordinates (OBJ `vt`, evaluated as face-varying data
+        /// with their seams, as OpenSubdiv's Bfr): none, corners-only, corners-plus1,
+        /// corners-plus2, boundaries or all (default: the file's
+        /// facevaryinginterpolateboundary tag, else all).
+        #[arg(long, value_name = "MODE", value_parser = engine::parse_fvar_mode)]
+        fvar_mode: Option<krpa_scheme::FVarLinearInterpolation>,
         /// Input mesh (.obj, .off or .ply).
         input: PathBuf,
         /// Output: a mesh for --grid, JSON lines for --at.
@@ -547,6 +553,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
             grid,
             at,
             derivatives,
+            fvar_mode,
             input,
             output,
         } => eval::eval(&eval::EvalArgs {
@@ -559,6 +566,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
                 (None, None) => eval::Samples::Grid(2),
             },
             derivatives,
+            fvar_mode,
             input,
             output,
         }),

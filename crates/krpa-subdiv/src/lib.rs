@@ -114,7 +114,9 @@ pub use sqrt3::{sqrt3, sqrt3_limit, sqrt3_with_budget};
 pub use stencil::StencilTable;
 #[cfg(feature = "patch")]
 pub use surface::PatchExport;
-pub use surface::{Curvature, EvalError, LimitPoint, LimitSurface, Tessellation};
+pub use surface::{
+    Curvature, EvalError, FaceVaryingSurface, LimitPoint, LimitSurface, Tessellation,
+};
 pub use warning::TopologyWarning;
 
 /// The most vertices a face may have: 65535, OpenSubdiv's `Vtr::VALENCE_LIMIT`. The corner

@@ -115,7 +115,16 @@ pub enum EvalError {
         /// Points given.
         found: usize,
     },
-    /// A point is not finite.
+    /// The number of face-varying values differs from the channel's value count
+    /// ([`FaceVaryingSurface::new`](crate::FaceVaryingSurface::new)).
+    #[error("{found} face-varying values were given for a channel of {expected}")]
+    ValueCount {
+        /// The channel's value count.
+        expected: usize,
+        /// Values given.
+        found: usize,
+    },
+    /// A point (or face-varying value) is not finite.
     #[error("point {index} is not finite")]
     NonFinite {
         /// Its index.

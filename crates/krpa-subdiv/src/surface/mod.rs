@@ -36,11 +36,17 @@
 //! the parallelogram rule); everything else is refined locally as above, a triangle into
 //! its three corner children and the middle one.
 //!
+//! Face-varying data (`fvar.rs`): [`FaceVaryingSurface`] evaluates a channel at the same
+//! `(face, u, v)` as OpenSubdiv's Bfr does, the limit surface of the channel's own topology
+//! (seams as boundaries, sharpened by the linear-interpolation mode), linear per face under
+//! mode `all`.
+//!
 //! Not built yet: Stam's eigenbasis method for Loop (pieces next to one extraordinary
 //! vertex are refined locally instead); tessellation of Catmull-Clark non-quads.
 
 mod curvature;
 mod eval;
+mod fvar;
 #[cfg(feature = "patch")]
 mod patches;
 mod stam;
@@ -49,6 +55,7 @@ mod tri;
 
 pub use curvature::Curvature;
 pub use eval::{EvalError, LimitPoint, LimitSurface};
+pub use fvar::FaceVaryingSurface;
 #[cfg(feature = "patch")]
 pub use patches::PatchExport;
 pub use tessellate::Tessellation;

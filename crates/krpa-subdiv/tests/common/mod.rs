@@ -1,6 +1,8 @@
 //! Shared helpers: soups into refiners, OpenSubdiv comparisons.
 #![allow(dead_code)]
 
+pub mod fvar;
+
 use ffi_ref::{Boundary, Creasing, MeshSoup, OsdOptions, Scheme, TriangleWeights};
 use krpa_scheme::{
     BoundaryInterpolation, CreasingMethod, Options, SchemeKind, TriangleSubdivision,
