@@ -218,6 +218,24 @@ pub fn refine_with_limit(
     run(soup, options, channel, level, true)
 }
 
+/// The first vertex with two faces and no boundary edge (an interior vertex of valence 2).
+fn interior_valence_two(soup: &MeshSoup) -> Option<u32> {
+    let mut faces = vec![0u32; soup.num_vertices()];
+    let mut boundary = vec![false; soup.num_vertices()];
+    for &v in &soup.face_indices {
+        faces[v as usize] += 1;
+    }
+    for ((a, b), uses) in soup.edge_uses() {
+        if uses == 1 {
+            boundary[a as usize] = true;
+            boundary[b as usize] = true;
+        }
+    }
+    (0..soup.num_vertices())
+        .find(|&v| faces[v] == 2 && !boundary[v])
+        .map(|v| v as u32)
+}
+
 /// The width in tiles of Bfr's parameterisation of an `n`-gon under Catmull-Clark
 /// (`Bfr::Parameterization`, `QUAD_SUBFACES`): 2 below 5 sides, 3 below 10, else
 /// `1 + floor(sqrt(n - 1))`.
@@ -242,7 +260,9 @@ fn udim(n: u32) -> u32 {
 /// # Errors
 /// As [`refine`] for the channel; [`FfiError::BadArgument`] for a face out of range or a
 /// location outside the face's domain; [`FfiError::Rejected`] for non-manifold soups (Bfr
-/// is only run on manifold input, as `osd::bfr_eval`) and topology OpenSubdiv refuses.
+/// is only run on manifold input, as `osd::bfr_eval`), soups with an interior vertex of
+/// valence 2 (OpenSubdiv 3.5's face-varying Bfr crashes on `catmark_val2_interior` under
+/// mode boundaries) and topology OpenSubdiv refuses.
 ///
 /// ```
 /// use ffi_ref::fvar::{self, FVarChannel, FVarMode};
@@ -268,6 +288,15 @@ pub fn bfr_eval(
             library: LIB,
             message: format!(
                 "Bfr face-varying evaluation is only run on manifold input ({defect})"
+            ),
+        });
+    }
+    if let Some(v) = interior_valence_two(soup) {
+        return Err(FfiError::Rejected {
+            library: LIB,
+            message: format!(
+                "Bfr face-varying evaluation is not run at interior vertices of valence 2 \
+                 (vertex {v}; OpenSubdiv 3.5 crashes there)"
             ),
         });
     }

@@ -107,8 +107,9 @@ fn grid_writes_the_face_varying_uvs() {
             .unwrap()
             .texcoords[0]
     };
-    assert_eq!(run("corners-plus1"), [0.25, 0.0]);
-    assert_ne!(run("none"), [0.25, 0.0]);
+    let near = |p: [f64; 2]| (p[0] - 0.25).abs() < 1e-14 && p[1].abs() < 1e-14;
+    assert!(near(run("corners-plus1")));
+    assert!(!near(run("none")));
 }
 
 #[test]

@@ -204,6 +204,9 @@ fn osd_shapes_with_uvs_every_mode_equal_bfr() {
         shapes += 1;
         let o = own_options(&s);
         for mode in Mode::ALL {
+            if std::env::var_os("KRPA_TRACE").is_some() {
+                eprintln!("{} {mode:?}", s.name);
+            }
             match compare(&s.name, &s.soup, &o, &uv, &idx, mode) {
                 Ok(Some(out)) => {
                     runs += 1;
@@ -227,7 +230,8 @@ fn osd_shapes_with_uvs_every_mode_equal_bfr() {
         failures.join("\n")
     );
     assert_eq!(shapes, 109);
-    assert!(runs >= 6 * 100, "{runs}");
+    assert_eq!(runs + rejected, 6 * shapes);
+    assert!(runs >= 6 * 90, "{runs}");
     assert!(total.exact > 50_000, "{total:?}");
 }
 
