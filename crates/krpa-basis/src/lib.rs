@@ -60,9 +60,8 @@ pub use bernstein::{
 };
 pub use blossom::{bezier_blossom, bspline_blossom};
 pub use box_spline::{
-    LOOP_PATCH_LATTICE, loop_monomial_derivatives, loop_patch_bezier_points,
-    loop_patch_power_form, loop_patch_weights,
-    loop_power_form_derivatives,
+    LOOP_PATCH_LATTICE, loop_monomial_derivatives, loop_patch_bezier_points, loop_patch_power_form,
+    loop_patch_weights, loop_power_form_derivatives,
 };
 pub use error::BasisError;
 pub use hermite::{hermite_basis, hermite_basis_d1, hermite_basis_d2, hermite_basis_ders};
