@@ -20,6 +20,9 @@ use krpa_subdiv::{
 use krpa_testkit::{MeshSoup, data};
 use proptest::prelude::*;
 
+/// One face-edge: (face, corner, face size, first corner index).
+type FaceEdge = (usize, usize, usize, usize);
+
 /// Bfr's tile width of an `n`-gon's sub-faces.
 fn udim(n: usize) -> usize {
     if n < 5 {
@@ -390,8 +393,7 @@ fn continuous_across_non_seam_edges() {
         let o = own_options(&s);
         let tol = 1e-12 * diagonal(&uv);
         // Each face-edge as (face, corner i, size), keyed by its vertex pair.
-        let mut edges: std::collections::HashMap<(u32, u32), Vec<(usize, usize, usize, usize)>> =
-            Default::default();
+        let mut edges: std::collections::HashMap<(u32, u32), Vec<FaceEdge>> = Default::default();
         let mut start = 0;
         for (f, &n) in s.soup.face_sizes.iter().enumerate() {
             let n = n as usize;

@@ -17,7 +17,7 @@ mod common;
 
 use common::fvar::{diagonal, obj_uvs, osd_mode, own_options, seamed_channel, seamed_mesh};
 
-use ffi_ref::fvar::{self as osd_fvar, FVarMode};
+use ffi_ref::fvar as osd_fvar;
 use ffi_ref::{OsdOptions, Scheme};
 use krpa_scheme::FVarLinearInterpolation as Mode;
 use krpa_subdiv::{FVarChannel, FVarRefiner, PrimvarRefiner, Refiner, TopologyDescriptor};
