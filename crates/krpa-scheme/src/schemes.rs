@@ -81,6 +81,20 @@ fn crease_vertex(
     }
 }
 
+impl Bilinear {
+    /// The bilinear edge point: the midpoint `E = 1/2 V_0 + 1/2 V_1` of an edge's two end
+    /// vertices (the weights of [`Scheme::crease_edge_mask`], which bilinear subdivision
+    /// uses for every edge). OpenSubdiv's Bfr builds its linear patch of an n-gon from these
+    /// midpoints and the face centroid (`Bfr::Surface` for linear face-varying data).
+    ///
+    /// ```
+    /// use krpa_scheme::Bilinear;
+    /// let [a, b] = Bilinear::EDGE_POINT;
+    /// assert_eq!(a * 2.0 + b * 4.0, 3.0);
+    /// ```
+    pub const EDGE_POINT: [f64; 2] = [0.5, 0.5];
+}
+
 impl Scheme for Bilinear {
     const KIND: SchemeKind = SchemeKind::Bilinear;
     const SPLIT: Split = Split::ToQuads;

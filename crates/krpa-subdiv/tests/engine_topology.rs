@@ -223,15 +223,9 @@ fn undefined_rules_are_typed_errors() {
         matches!(e, SubdivError::NonManifoldEdge { from: 0, to: 1, .. }),
         "{e:?}"
     );
-    // Interpolating sqrt(3) has no crease rules yet.
+    // Interpolating sqrt(3) takes creases now (its ternary four-point rule).
     let creased = tri.with_creases(&[[0, 1]], &[2.0]);
-    let e = Refiner::new(SchemeKind::InterpolatingSqrt3, Options::default(), &creased).unwrap_err();
-    assert_eq!(
-        e,
-        SubdivError::TagsNotSupported {
-            scheme: SchemeKind::InterpolatingSqrt3.name()
-        }
-    );
+    assert!(Refiner::new(SchemeKind::InterpolatingSqrt3, Options::default(), &creased).is_ok());
     // Boundary mode none makes holes of the faces at a boundary, which the newer schemes'
     // weights do not skip: refused on an open mesh, accepted on a closed one.
     let none = Options {

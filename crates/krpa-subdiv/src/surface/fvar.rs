@@ -573,11 +573,12 @@ impl FaceVaryingSurface {
         if n == 4 {
             return bilinear([c[0], c[1], c[2], c[3]], s, t, scale);
         }
+        let [wa, wb] = krpa_scheme::Bilinear::EDGE_POINT;
         let mid = |a: P3, b: P3| {
             [
-                0.5 * (a[0] + b[0]),
-                0.5 * (a[1] + b[1]),
-                0.5 * (a[2] + b[2]),
+                wa * a[0] + wb * b[0],
+                wa * a[1] + wb * b[1],
+                wa * a[2] + wb * b[2],
             ]
         };
         let mut centre = [0.0; 3];
