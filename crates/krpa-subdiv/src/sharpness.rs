@@ -156,7 +156,7 @@ pub(crate) fn subdivide_sharpness(
     }
 }
 
-/// A sharp edge of a level (positive sharpness), as [`Refiner::sharp_features`] lists it.
+/// A sharp edge of a level (positive sharpness), as [`Refiner::sharp_features`](crate::Refiner::sharp_features) lists it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SharpEdge {
     /// The edge's index in its level.
@@ -169,7 +169,7 @@ pub struct SharpEdge {
     pub boundary: bool,
 }
 
-/// A sharp vertex of a level (positive sharpness), as [`Refiner::sharp_features`] lists
+/// A sharp vertex of a level (positive sharpness), as [`Refiner::sharp_features`](crate::Refiner::sharp_features) lists
 /// it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SharpVertex {
@@ -184,7 +184,7 @@ pub struct SharpVertex {
 }
 
 /// The sharp edges and vertices of a level, each list in index order
-/// ([`Refiner::sharp_features`]).
+/// ([`Refiner::sharp_features`](crate::Refiner::sharp_features)).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct SharpFeatures {
     /// Every edge of positive sharpness, by increasing edge index.
