@@ -433,37 +433,9 @@ pub fn four_point_subdivision<P: Linear>(
     let two = P::Scalar::from_f64(2.0);
     let insert = |p0: P, p1: P, p2: P, p3: P| p1.add(p2).scale(a).sub(p0.add(p3).scale(w));
     Ok(refine_levels(points, len, levels, |cur, next| {
-        let m = cur.len();
-        match kind {
-            PolygonKind::Open => {
-                for i in 0..m - 1 {
-                    let before = if i == 0 {
-                        cur[0].scale(two).sub(cur[1])
-                    } else {
-                        cur[i - 1]
-                    };
-                    let after = if i + 2 == m {
-                        cur[m - 1].scale(two).sub(cur[m - 2])
-                    } else {
-                        cur[i + 2]
-                    };
-                    next.push(cur[i]);
-                    next.push(insert(before, cur[i], cur[i + 1], after));
-                }
-                next.push(cur[m - 1]);
-            }
-            PolygonKind::Closed => {
-                for i in 0..m {
-                    next.push(cur[i]);
-                    next.push(insert(
-                        cur[(i + m - 1) % m],
-                        cur[i],
-                        cur[(i + 1) % m],
-                        cur[(i + 2) % m],
-                    ));
-                }
-            }
-        }
+        interpolating_level(cur, next, kind, two, |a, b, c, d, next| {
+            next.push(insert(a, b, c, d))
+        });
     }))
 }
 
@@ -516,35 +488,55 @@ pub fn ternary_four_point_subdivision<P: Linear>(
             .add(d.scale(w3))
     };
     Ok(refine_levels(points, len, levels, |cur, next| {
-        let m = cur.len();
-        match kind {
-            PolygonKind::Open => {
-                for i in 0..m - 1 {
-                    let before = if i == 0 {
-                        cur[0].scale(two).sub(cur[1])
-                    } else {
-                        cur[i - 1]
-                    };
-                    let after = if i + 2 == m {
-                        cur[m - 1].scale(two).sub(cur[m - 2])
-                    } else {
-                        cur[i + 2]
-                    };
-                    next.push(cur[i]);
-                    next.push(near(before, cur[i], cur[i + 1], after));
-                    next.push(near(after, cur[i + 1], cur[i], before));
-                }
-                next.push(cur[m - 1]);
+        interpolating_level(cur, next, kind, two, |a, b, c, d, next| {
+            next.push(near(a, b, c, d));
+            next.push(near(d, c, b, a));
+        });
+    }))
+}
+
+/// One level of an interpolating edge-insertion scheme: each old point `p_i` is kept and
+/// followed by the points `insert(p_{i-1}, p_i, p_{i+1}, p_{i+2})` pushes for edge
+/// `(p_i, p_{i+1})`; indices are cyclic on a closed polygon, and an open one ends with its
+/// last point and takes the ghost points `p_{-1} = 2 p_0 - p_1`, `p_n = 2 p_{n-1} - p_{n-2}`
+/// (`two` is the scalar 2). Shared by the binary and ternary 4-point schemes.
+fn interpolating_level<P: Linear>(
+    cur: &[P],
+    next: &mut Vec<P>,
+    kind: PolygonKind,
+    two: P::Scalar,
+    insert: impl Fn(P, P, P, P, &mut Vec<P>),
+) {
+    let m = cur.len();
+    match kind {
+        PolygonKind::Open => {
+            for i in 0..m - 1 {
+                let before = if i == 0 {
+                    cur[0].scale(two).sub(cur[1])
+                } else {
+                    cur[i - 1]
+                };
+                let after = if i + 2 == m {
+                    cur[m - 1].scale(two).sub(cur[m - 2])
+                } else {
+                    cur[i + 2]
+                };
+                next.push(cur[i]);
+                insert(before, cur[i], cur[i + 1], after, next);
             }
-            PolygonKind::Closed => {
-                for i in 0..m {
-                    let (a, b) = (cur[(i + m - 1) % m], cur[i]);
-                    let (c, d) = (cur[(i + 1) % m], cur[(i + 2) % m]);
-                    next.push(b);
-                    next.push(near(a, b, c, d));
-                    next.push(near(d, c, b, a));
-                }
+            next.push(cur[m - 1]);
+        }
+        PolygonKind::Closed => {
+            for i in 0..m {
+                next.push(cur[i]);
+                insert(
+                    cur[(i + m - 1) % m],
+                    cur[i],
+                    cur[(i + 1) % m],
+                    cur[(i + 2) % m],
+                    next,
+                );
             }
         }
-    }))
+    }
 }
