@@ -30,28 +30,13 @@ mod common;
 
 use ffi_ref::{Boundary, MeshSoup, OsdOptions, Scheme};
 use krpa_scheme::{Rule, SchemeKind};
-use krpa_subdiv::{EvalError, Level, LimitSurface, Refiner, TopologyDescriptor};
+use krpa_subdiv::{Level, Refiner};
 use krpa_testkit::data;
 use proptest::strategy::Strategy;
 
 type P3 = [f64; 3];
 
-fn surface(soup: &MeshSoup, o: &OsdOptions) -> Result<LimitSurface, EvalError> {
-    let creases: Vec<[u32; 2]> = soup.creases.iter().map(|c| [c.0, c.1]).collect();
-    let cs: Vec<f32> = soup.creases.iter().map(|c| c.2).collect();
-    let corners: Vec<u32> = soup.corners.iter().map(|c| c.0).collect();
-    let ks: Vec<f32> = soup.corners.iter().map(|c| c.1).collect();
-    let d = TopologyDescriptor::new(soup.num_vertices(), &soup.face_sizes, &soup.face_indices)
-        .with_creases(&creases, &cs)
-        .with_corners(&corners, &ks)
-        .with_holes(&soup.holes);
-    LimitSurface::new(
-        common::kind(o.scheme),
-        common::options(o),
-        &d,
-        &soup.positions,
-    )
-}
+use common::limit_surface as surface;
 
 fn cross(a: P3, b: P3) -> P3 {
     [

@@ -7,7 +7,9 @@ use ffi_ref::{Boundary, Creasing, MeshSoup, OsdOptions, Scheme, TriangleWeights}
 use krpa_scheme::{
     BoundaryInterpolation, CreasingMethod, Options, SchemeKind, TriangleSubdivision,
 };
-use krpa_subdiv::{PrimvarRefiner, Refiner, SubdivError, TopologyDescriptor};
+use krpa_subdiv::{
+    EvalError, LimitSurface, PrimvarRefiner, Refiner, SubdivError, TopologyDescriptor,
+};
 
 pub fn kind(s: Scheme) -> SchemeKind {
     match s {
@@ -241,4 +243,18 @@ pub fn stencils_equal_interpolation(r: &Refiner, positions: &[[f64; 3]]) -> Resu
         }
     }
     Ok(())
+}
+
+/// The exact limit surface of a soup with its tags (creases, corners, holes) under OpenSubdiv's
+/// options `o`.
+pub fn limit_surface(soup: &MeshSoup, o: &OsdOptions) -> Result<LimitSurface, EvalError> {
+    let creases: Vec<[u32; 2]> = soup.creases.iter().map(|c| [c.0, c.1]).collect();
+    let cs: Vec<f32> = soup.creases.iter().map(|c| c.2).collect();
+    let corners: Vec<u32> = soup.corners.iter().map(|c| c.0).collect();
+    let ks: Vec<f32> = soup.corners.iter().map(|c| c.1).collect();
+    let d = TopologyDescriptor::new(soup.num_vertices(), &soup.face_sizes, &soup.face_indices)
+        .with_creases(&creases, &cs)
+        .with_corners(&corners, &ks)
+        .with_holes(&soup.holes);
+    LimitSurface::new(kind(o.scheme), options(o), &d, &soup.positions)
 }
