@@ -246,21 +246,31 @@ pub fn tessellate(
     output: &std::path::Path,
 ) -> Result<(), CliError> {
     let (s, name) = load(scheme, boundary, creasing, input)?;
+    // Per-edge rates where the library builds them (Catmull-Clark quads), else one rate.
+    let per_edge = s.edge_rates_supported();
     let rate = match (rate, tolerance) {
         (Some(r), _) => r as usize,
         (None, Some(t)) => {
             if !(t > 0.0 && t.is_finite()) {
                 return Err(CliError::BadInput(format!("tolerance {t} is not positive")));
             }
-            s.rate_for_tolerance(t).map_err(|e| eval_error(&name, e))?
+            if per_edge {
+                0
+            } else {
+                s.rate_for_tolerance(t).map_err(|e| eval_error(&name, e))?
+            }
         }
         (None, None) => 8,
     };
     // On a terminal, large tessellations show a spinner while sampling, then while writing.
-    let large = s.num_faces().saturating_mul(rate.saturating_mul(rate)) > LARGE_FACES;
+    let large = rate == 0 || s.num_faces().saturating_mul(rate.saturating_mul(rate)) > LARGE_FACES;
     let b = crate::commands::bar(large, 0, "{spinner} tessellating {msg} {elapsed}");
     b.set_message(name.clone());
-    let t = s.tessellate(rate).map_err(|e| eval_error(&name, e));
+    let t = match (rate, tolerance) {
+        (0, Some(tol)) => s.tessellate_tolerance(tol, krpa_subdiv::MAX_EDGE_RATE),
+        _ => s.tessellate(rate),
+    }
+    .map_err(|e| eval_error(&name, e));
     b.finish_and_clear();
     let t = t?;
     let mut out = ObjData {

@@ -449,7 +449,7 @@ The output is the last level: its faces (hole faces stay, tagged `t hole`, as Op
     },
     /// Tessellate the exact limit surface (Catmull-Clark quads, Loop triangles) into a watertight mesh.
     #[command(
-        after_help = "--rate N: an N x N grid per base face (default 8), vertices on shared edges and corners evaluated once and shared, so the mesh is closed where the input is. --tolerance T: the smallest rate 1, 2, 4, ... 1024 whose cells stay within T of the surface at their centres and edge midpoints (one rate for all faces). Positions and normals are exact."
+        after_help = "--rate N: an N x N grid per base face (default 8), vertices on shared edges and corners evaluated once and shared, so the mesh is closed where the input is. --tolerance T: Catmull-Clark quad meshes get one rate per base edge, the smallest (up to 1024) whose segments stay within T of the limit curve of the edge at their middles, each face's interior at the largest of its edges' rates and its outer ring stitched with triangles, welded; Loop and meshes with non-quads get the smallest uniform rate 1, 2, 4, ... 1024 whose cells stay within T of the surface at their centres and edge midpoints. Positions and normals are exact."
     )]
     Tessellate {
         /// The scheme: catmull-clark (quads) or loop (triangles).

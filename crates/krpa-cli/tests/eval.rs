@@ -378,3 +378,43 @@ fn loop_grid_at_and_tessellate() {
     assert_eq!((v, f), (6 + 36 + 24, 128));
     assert_eq!(v as i64 - 3 * f as i64 / 2 + f as i64, 2);
 }
+
+/// `krpa tessellate --tolerance T` on a Catmull-Clark quad mesh takes one rate per base
+/// edge: a box four times longer than wide gets more segments on its long edges, so its
+/// side faces are stitched with triangles, and the output stays a closed mesh with Euler
+/// characteristic 2; a smaller tolerance gives more vertices.
+#[test]
+fn tessellate_tolerance_takes_per_edge_rates() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let mut obj = String::new();
+    for i in 0..8 {
+        let (x, y, z) = (4 * (i & 1), (i >> 1) & 1, (i >> 2) & 1);
+        obj.push_str(&format!("v {x} {y} {z}\n"));
+    }
+    obj.push_str("f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n");
+    let bx = write(dir.path(), "box.obj", &obj);
+    let mut verts = Vec::new();
+    for tol in ["0.02", "0.005"] {
+        let out = dir.path().join(format!("t{tol}.obj"));
+        let o = krpa(&[
+            "tessellate",
+            "--tolerance",
+            tol,
+            &bx,
+            "-o",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let text = std::fs::read_to_string(&out).unwrap();
+        let tris = text
+            .lines()
+            .filter(|l| l.starts_with("f ") && l.split_whitespace().count() == 4)
+            .count();
+        assert!(tris > 0, "tolerance {tol}: no stitched triangles");
+        let info = krpa(&["info", "--json", out.to_str().unwrap()]);
+        let j: serde_json::Value = serde_json::from_slice(&info.stdout).unwrap();
+        assert_eq!(j["euler_characteristic"], 2, "{j}");
+        verts.push(text.lines().filter(|l| l.starts_with("v ")).count());
+    }
+    assert!(verts[1] > verts[0], "{verts:?}");
+}

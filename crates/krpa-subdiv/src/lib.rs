@@ -116,7 +116,7 @@ pub use stencil::StencilTable;
 #[cfg(feature = "patch")]
 pub use surface::PatchExport;
 pub use surface::{
-    Curvature, EvalError, FaceVaryingSurface, LimitPoint, LimitSurface, Tessellation,
+    Curvature, EvalError, FaceVaryingSurface, LimitPoint, LimitSurface, MAX_EDGE_RATE, Tessellation,
 };
 pub use warning::TopologyWarning;
 

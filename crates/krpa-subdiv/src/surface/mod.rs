@@ -52,6 +52,7 @@ mod fvar;
 mod patches;
 mod stam;
 mod tessellate;
+mod tessellate_rates;
 mod tri;
 
 pub use curvature::Curvature;
@@ -60,3 +61,4 @@ pub use fvar::FaceVaryingSurface;
 #[cfg(feature = "patch")]
 pub use patches::PatchExport;
 pub use tessellate::Tessellation;
+pub use tessellate_rates::MAX_EDGE_RATE;
