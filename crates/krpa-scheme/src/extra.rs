@@ -351,6 +351,55 @@ impl MidEdge {
     /// assert_eq!(krpa_scheme::MidEdge::EDGE.iter().sum::<f64>(), 1.0);
     /// ```
     pub const EDGE: [f64; 2] = [0.5, 0.5];
+
+    /// The improved mask of an `n`-sided face ([`crate::MidEdgeWeights::Improved`]): the
+    /// weight `w_k` of the face's vertex `p_(j+k)` (indices mod `n`, in the face's order) in
+    /// the new vertex of its edge `(p_j, p_(j+1))`, for `k = 0..n`, written to `out`:
+    ///
+    /// `w_k = (1 + sqrt(2) cos((2k - 1) pi / n)) / n`.
+    ///
+    /// Derivation (Peters and Reif 1997 improve the scheme at extraordinary faces by a
+    /// circulant mask; the paper's own weights were not at hand, so this mask is derived
+    /// from the properties they ask for). The new vertices of a face depend only on its
+    /// own vertices, through a circulant matrix whose Fourier symbol at frequency `l` is
+    /// `mu_l = sum_k w_k exp(2 pi i k l / n)`. The basic midpoints give
+    /// `mu_l = exp(i pi l / n) cos(pi l / n)`: the phase is the half-edge shift of the new
+    /// vertices, the modulus the contraction of the mode per step. On a quad
+    /// (`n = 4`) the moduli are `1, 1/sqrt 2, 0, 1/sqrt 2`. The improved mask keeps that
+    /// phase and sets the moduli of any `n` to those of the quad: `1` for `l = 0`
+    /// (affine invariance), `1/sqrt 2` for `l = 1, n - 1` (two steps: the subdominant pair
+    /// `1/2`, the regular value, for every `n`) and `0` for the other frequencies. The
+    /// inverse transform of that symbol is the formula above; `n = 4` gives the basic
+    /// rule `(1/2, 1/2, 0, 0)` exactly (returned as such), and the weights sum to 1 and are
+    /// symmetric about the edge (`w_k = w_(1-k)`). The check is
+    /// `crates/krpa-subdiv/tests/mid_edge_improved.rs`: the symbol for `n = 3..16`, and the
+    /// contraction of the harmonics of the engine's extraordinary faces.
+    ///
+    /// `n < 3` (no face) gives the basic midpoint `(1/2, 1/2)`.
+    ///
+    /// ```
+    /// let mut w = Vec::new();
+    /// krpa_scheme::MidEdge::improved_weights(4, &mut w);
+    /// assert_eq!(w, [0.5, 0.5, 0.0, 0.0]);
+    /// krpa_scheme::MidEdge::improved_weights(6, &mut w);
+    /// assert!((w.iter().sum::<f64>() - 1.0).abs() < 1e-15);
+    /// // Symmetric about the edge (p_0, p_1): w_0 = w_1, w_5 = w_2 (k = -1 and k = 2).
+    /// assert!((w[0] - w[1]).abs() < 1e-15 && (w[5] - w[2]).abs() < 1e-15);
+    /// ```
+    pub fn improved_weights(n: usize, out: &mut Vec<f64>) {
+        out.clear();
+        if n < 3 || n == 4 {
+            out.extend_from_slice(&Self::EDGE);
+            out.resize(n.max(2), 0.0);
+            return;
+        }
+        let nf = n as f64;
+        let step = core::f64::consts::PI / nf;
+        out.extend((0..n).map(|k| {
+            let angle = (2.0 * k as f64 - 1.0) * step;
+            (1.0 + core::f64::consts::SQRT_2 * angle.cos()) / nf
+        }));
+    }
 }
 
 /// Kobbelt's interpolatory quad scheme (L. Kobbelt, *Interpolatory subdivision on open

@@ -18,6 +18,8 @@
 //! * [`CurveRule`]: the crease and boundary curve rules (cubic and ternary cubic B-spline,
 //!   Chaikin, 4-point) and [`semi_sharp_blend`], the semi-sharp blend of every scheme.
 //! * [`LoopWeights`]: Loop's original or Warren's smooth vertex weight.
+//! * [`MidEdgeWeights`]: the mid-edge scheme's basic midpoints or its improved mask at
+//!   extraordinary faces.
 //! * [`Sqrt3`], [`DooSabin`], [`Butterfly`], [`MidEdge`], [`Kobbelt`]: the weights of the
 //!   schemes OpenSubdiv does not have (no creases; refined by `krpa-subdiv`'s own splits).
 //!
@@ -57,6 +59,7 @@ pub use interp_sqrt3::InterpolatingSqrt3;
 pub use limits::ring_harmonics;
 pub use mask::{EdgeNeighborhood, Mask, Scheme, SchemeKind, Split, VertexNeighborhood};
 pub use options::{
-    BoundaryInterpolation, CreasingMethod, LoopWeights, Options, TriangleSubdivision,
+    BoundaryInterpolation, CreasingMethod, LoopWeights, MidEdgeWeights, Options,
+    TriangleSubdivision,
 };
 pub use schemes::{Bilinear, CatmullClark, Loop};

@@ -139,6 +139,34 @@ impl LoopWeights {
     }
 }
 
+/// The weights of the mid-edge scheme ([`crate::MidEdge`]).
+///
+/// * [`Basic`](Self::Basic): every new vertex is the midpoint of its edge (J. Peters and
+///   U. Reif, *The simplest subdivision scheme for smoothing polyhedra*, ACM TOG 16(4), 1997,
+///   the scheme of their section 2; OpenMesh's `MidpointT`). Around a face of `n != 4` sides
+///   the two-step subdominant eigenvalue is `cos^2(pi / n)`: `1/4` at triangles (tied with the
+///   ring's `1/4`), towards `1` for large `n`.
+/// * [`Improved`](Self::Improved): the new vertices of the edges of an `n`-sided face
+///   (`n != 4`) whose edges are all interior, smooth and shared with faces that are not such
+///   faces take the Fourier-designed mask [`crate::MidEdge::improved_weights`], which keeps
+///   the face's constant and first-harmonic modes of the regular case (two-step eigenvalues
+///   `1` and `1/2, 1/2`) and removes every other mode, as Peters and Reif's improvement of the
+///   scheme does at extraordinary faces. On a quad it is the basic rule.
+///
+/// ```
+/// use krpa_scheme::MidEdgeWeights;
+/// assert_eq!(MidEdgeWeights::default(), MidEdgeWeights::Basic);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub enum MidEdgeWeights {
+    /// Every new vertex at its edge's midpoint.
+    #[default]
+    Basic,
+    /// The improved mask at extraordinary faces.
+    Improved,
+}
+
 /// All options that shape the limit surface, as in OpenSubdiv's `Sdc::Options`, and
 /// krpa's [`LoopWeights`] choice, which OpenSubdiv does not have.
 ///
@@ -161,6 +189,8 @@ pub struct Options {
     pub triangle_subdivision: TriangleSubdivision,
     /// Loop's smooth vertex weight (Loop's original by default, OpenSubdiv's).
     pub loop_weights: LoopWeights,
+    /// The mid-edge scheme's weights (the basic midpoints by default).
+    pub mid_edge_weights: MidEdgeWeights,
 }
 
 impl Options {
@@ -210,6 +240,18 @@ impl Options {
     #[must_use]
     pub fn with_loop_weights(mut self, w: LoopWeights) -> Self {
         self.loop_weights = w;
+        self
+    }
+    /// Returns the options with `mid_edge_weights` replaced.
+    ///
+    /// ```
+    /// use krpa_scheme::{MidEdgeWeights, Options};
+    /// let o = Options::default().with_mid_edge_weights(MidEdgeWeights::Improved);
+    /// assert_eq!(o.mid_edge_weights, MidEdgeWeights::Improved);
+    /// ```
+    #[must_use]
+    pub fn with_mid_edge_weights(mut self, w: MidEdgeWeights) -> Self {
+        self.mid_edge_weights = w;
         self
     }
 }

@@ -45,7 +45,16 @@ pub(crate) fn for_each_limit(
         SchemeKind::Loop => limit_terms::<Loop>(options, l, all, tangents, |v, t| f(v, Ok(t))),
         // The step from an odd level trisects the boundary (`Refinement::trisects`).
         SchemeKind::Sqrt3 => sqrt3_terms(l, level % 2 == 1, tangents, f), // not a weight: parity
-        SchemeKind::DooSabin | SchemeKind::MidEdge => face_terms(refiner.scheme(), l, tangents, f),
+        SchemeKind::DooSabin | SchemeKind::MidEdge => {
+            let weights = options.mid_edge_weights;
+            let improved = refiner.scheme() == SchemeKind::MidEdge
+                && weights == krpa_scheme::MidEdgeWeights::Improved;
+            if improved {
+                improved_mid_edge_terms(l, level, tangents, f);
+            } else {
+                face_terms(refiner.scheme(), l, tangents, f);
+            }
+        }
         SchemeKind::Butterfly | SchemeKind::Kobbelt | SchemeKind::InterpolatingSqrt3 => {
             interpolating_terms(refiner.scheme(), l, tangents, f)
         }
@@ -261,6 +270,84 @@ fn face_terms(
             }
             t.tan1.extend(fv.iter().copied().zip(c.iter().copied()));
             t.tan2.extend(fv.iter().copied().zip(s.iter().copied()));
+        }
+        f(face, Ok(&t));
+    }
+}
+
+/// The mid-edge scheme under [`krpa_scheme::MidEdgeWeights::Improved`]: each face's limit
+/// point from level 1 on (`level >= 1`; at level 0 no face has a rule).
+///
+/// The improved mask ([`ImprovedMidEdge`](crate::split::weights::ImprovedMidEdge)) makes
+/// a face's new corners a circulant of its own corners only when every edge point of the
+/// face takes the face's own mask, or every one is a midpoint. From level 2 on that holds
+/// for every face: every interior vertex has had valence 4 since level 1, so the faces of
+/// level 2 that take the mask are separated by quads. At level 1 a face may still be
+/// mixed (an improved hexagon beside improved and plain triangles) or beside an improved
+/// face. So the limit of a face of level `L >= 1` is taken one step down: the centroid of
+/// its child, which is such a circulant block from level `L + 1 >= 2` on, i.e. the mean of
+/// the face's edges' new points; its tangents are the first harmonic of those points
+/// (the child's corners in order). A base face's child is not yet a circulant block (a
+/// base vertex of valence other than 4 gives an improved face beside it at level 1).
+fn improved_mid_edge_terms(
+    l: &Level,
+    level: usize,
+    tangents: bool,
+    mut f: impl FnMut(usize, Result<&LimitTerms, NoRule>),
+) {
+    if level == 0 {
+        for face in 0..l.num_faces() {
+            f(
+                face,
+                Err(NoRule {
+                    what: "position",
+                    reason: "under the improved mid-edge weights a face has a limit rule \
+                             from level 1 on (refine at least one level)",
+                }),
+            );
+        }
+        return;
+    }
+    let tagged = crate::split::dual::has_tags(l);
+    let mut improved =
+        crate::split::weights::ImprovedMidEdge::new(l, krpa_scheme::MidEdgeWeights::Improved);
+    let mut t = LimitTerms {
+        pos: Vec::new(),
+        tan1: Vec::new(),
+        tan2: Vec::new(),
+    };
+    let (mut w, mut c, mut s, mut row) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let [wa, wb] = MidEdge::EDGE;
+    for face in 0..l.num_faces() {
+        if tagged && !crate::split::dual::face_is_smooth(l, SchemeKind::MidEdge, face) {
+            f(
+                face,
+                Err(NoRule {
+                    what: "position",
+                    reason: "a dual-scheme face at a crease, semi-sharp edge or sharp vertex \
+                             (its child is not made from its own corners alone)",
+                }),
+            );
+            continue;
+        }
+        clear(&mut t);
+        let fv = l.face_vertices(face);
+        let n = fv.len();
+        MidEdge::face_limit_weights(n, &mut w);
+        if tangents {
+            MidEdge::face_tangent_weights(n, &mut c, &mut s);
+        }
+        // The child's corner j is the new point of edge j (from corner j to j + 1).
+        for (j, &e) in l.face_edges(face).iter().enumerate() {
+            if !improved.row(l, e as usize, &mut row) {
+                row.clear();
+                row.extend_from_slice(&[(fv[j], wa), (fv[(j + 1) % n], wb)]);
+            }
+            t.pos.extend(row.iter().map(|&(v, x)| (v, x * w[j])));
+            if tangents {
+                t.tan1.extend(row.iter().map(|&(v, x)| (v, x * c[j])));
+                t.tan2.extend(row.iter().map(|&(v, x)| (v, x * s[j])));
+            }
         }
         f(face, Ok(&t));
     }

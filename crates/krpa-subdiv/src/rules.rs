@@ -124,8 +124,8 @@ impl Rules for DooSabin {
 }
 
 impl Rules for MidEdge {
-    fn table(p: &Level, _: &Refinement, _: &Crease) -> Option<WeightTable> {
-        Some(weights::mid_edge(p))
+    fn table(p: &Level, _: &Refinement, crease: &Crease) -> Option<WeightTable> {
+        Some(weights::mid_edge(p, crease.options().mid_edge_weights))
     }
 }
 

@@ -23,6 +23,9 @@ use proptest::prelude::*;
 
 type P = [f64; 3];
 
+/// A scheme with its options.
+type Scheme = (SchemeKind, Options);
+
 fn tri_shape() -> BoxedStrategy<MeshSoup> {
     prop_oneof![strategies::closed_tri_shape(), strategies::open_tri_shape()].boxed()
 }
@@ -72,9 +75,9 @@ fn meshes(scheme: SchemeKind) -> BoxedStrategy<MeshSoup> {
 
 /// The refiner of `soup` at `levels` levels, `None` where the scheme refuses the mesh (a
 /// typed error: the dual schemes' valence-2 vertices, Kobbelt's boundary valences).
-fn refiner(scheme: SchemeKind, soup: &MeshSoup, levels: usize) -> Option<Refiner> {
+fn refiner(scheme: Scheme, soup: &MeshSoup, levels: usize) -> Option<Refiner> {
     let d = TopologyDescriptor::new(soup.num_vertices(), &soup.face_sizes, &soup.face_indices);
-    let mut r = Refiner::new(scheme, Options::default(), &d).ok()?;
+    let mut r = Refiner::new(scheme.0, scheme.1, &d).ok()?;
     r.refine_uniform(levels).ok()?;
     Some(r)
 }
@@ -99,7 +102,7 @@ fn dist(a: &P, b: &P) -> f64 {
 }
 
 fn stencils_equal_interpolation(
-    scheme: SchemeKind,
+    scheme: Scheme,
     soup: &MeshSoup,
     levels: usize,
 ) -> Result<(), String> {
@@ -185,7 +188,7 @@ fn exact_masks(r: &Refiner, level: usize, i: usize, tangents: bool) -> bool {
 
 /// Limit invariance under one more step (`tangents`: the tangent planes instead).
 fn limits_invariant(
-    scheme: SchemeKind,
+    scheme: Scheme,
     soup: &MeshSoup,
     levels: usize,
     tangents: bool,
@@ -198,7 +201,7 @@ fn limits_invariant(
         .map_err(|e| e.to_string())?;
     let tol = 1e-10 * bbox_diagonal(&soup.positions);
     // Catmull-Clark's limit masks are exact on quads, from level 1 on.
-    let first = usize::from(scheme == SchemeKind::CatmullClark);
+    let first = usize::from(scheme.0 == SchemeKind::CatmullClark);
     let mut checked = 0;
     for l in first..levels {
         let (p0, t0) = limits(&r, l, &all[l])?;
@@ -244,7 +247,7 @@ fn limits_invariant(
 }
 
 #[cfg(feature = "rayon")]
-fn same_on_two_threads(scheme: SchemeKind, soup: &MeshSoup, levels: usize) -> Result<(), String> {
+fn same_on_two_threads(scheme: Scheme, soup: &MeshSoup, levels: usize) -> Result<(), String> {
     let run = |threads: usize| {
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
@@ -271,6 +274,9 @@ fn same_on_two_threads(scheme: SchemeKind, soup: &MeshSoup, levels: usize) -> Re
 
 macro_rules! laws {
     ($name:ident, $kind:expr) => {
+        laws!($name, $kind, Options::default());
+    };
+    ($name:ident, $kind:expr, $options:expr) => {
         mod $name {
             use super::*;
 
@@ -279,26 +285,26 @@ macro_rules! laws {
 
                 #[test]
                 fn stencils_equal_interpolation(s in meshes($kind), levels in 1usize..=2) {
-                    let r = super::stencils_equal_interpolation($kind, &s, levels);
+                    let r = super::stencils_equal_interpolation(($kind, $options), &s, levels);
                     prop_assert!(r.is_ok(), "{:?}", r);
                 }
 
                 #[cfg(feature = "rayon")]
                 #[test]
                 fn independent_of_the_thread_count(s in meshes($kind), levels in 1usize..=2) {
-                    let r = same_on_two_threads($kind, &s, levels);
+                    let r = same_on_two_threads(($kind, $options), &s, levels);
                     prop_assert!(r.is_ok(), "{:?}", r);
                 }
 
                 #[test]
                 fn limits_invariant_under_refinement(s in meshes($kind), levels in 1usize..=3) {
-                    let r = limits_invariant($kind, &s, levels, false);
+                    let r = limits_invariant(($kind, $options), &s, levels, false);
                     prop_assert!(r.is_ok(), "{:?}", r);
                 }
 
                 #[test]
                 fn tangent_planes_invariant_under_refinement(s in meshes($kind), levels in 1usize..=3) {
-                    let r = limits_invariant($kind, &s, levels, true);
+                    let r = limits_invariant(($kind, $options), &s, levels, true);
                     prop_assert!(r.is_ok(), "{:?}", r);
                 }
             }
@@ -313,6 +319,11 @@ laws!(sqrt3, SchemeKind::Sqrt3);
 laws!(interpolating_sqrt3, SchemeKind::InterpolatingSqrt3);
 laws!(doo_sabin, SchemeKind::DooSabin);
 laws!(mid_edge, SchemeKind::MidEdge);
+laws!(
+    mid_edge_improved,
+    SchemeKind::MidEdge,
+    Options::default().with_mid_edge_weights(krpa_scheme::MidEdgeWeights::Improved)
+);
 laws!(butterfly, SchemeKind::Butterfly);
 laws!(kobbelt, SchemeKind::Kobbelt);
 
@@ -333,11 +344,16 @@ fn every_scheme_has_checked_limits() {
         (SchemeKind::Butterfly, shapes::octahedron()),
         (SchemeKind::Kobbelt, shapes::quad_torus(4, 4)),
     ];
+    let improved = Options::default().with_mid_edge_weights(krpa_scheme::MidEdgeWeights::Improved);
+    let cases = cases
+        .into_iter()
+        .map(|(k, s)| ((k, Options::default()), s))
+        .chain([((SchemeKind::MidEdge, improved), shapes::octahedron())]);
     for (k, s) in cases {
-        let p = limits_invariant(k, &s, 2, false).unwrap();
+        let p = limits_invariant(k, &s, 3, false).unwrap();
         assert!(p > 0, "{k:?}: no limit positions checked");
-        if k != SchemeKind::InterpolatingSqrt3 {
-            let t = limits_invariant(k, &s, 2, true).unwrap();
+        if k.0 != SchemeKind::InterpolatingSqrt3 {
+            let t = limits_invariant(k, &s, 3, true).unwrap();
             assert!(t > 0, "{k:?}: no tangents checked");
         }
     }

@@ -10,8 +10,8 @@ use crate::par::for_chunks;
 use crate::sharpness::half_sharpness;
 use crate::{Primvar, Refinement};
 use krpa_scheme::{
-    Butterfly, Crease, CurveRule, DooSabin, InterpolatingSqrt3, Kobbelt, MidEdge, Options, Rule,
-    Sqrt3, blend_masks, is_sharp, semi_sharp_blend,
+    Butterfly, Crease, CurveRule, DooSabin, InterpolatingSqrt3, Kobbelt, MidEdge, MidEdgeWeights,
+    Options, Rule, Sqrt3, blend_masks, is_sharp, semi_sharp_blend,
 };
 
 /// For each child vertex `i`, the parent vertices `parents[offsets[i]..offsets[i + 1]]`
@@ -1083,7 +1083,11 @@ fn interior_face(
 /// vertices of [`super::dual::Plan`] ([`dual_creased`]).
 pub(crate) fn doo_sabin(p: &Level) -> WeightTable {
     if super::dual::has_tags(p) {
-        return dual_creased(p, krpa_scheme::SchemeKind::DooSabin);
+        return dual_creased(
+            p,
+            krpa_scheme::SchemeKind::DooSabin,
+            &mut ImprovedMidEdge::new(p, MidEdgeWeights::Basic),
+        );
     }
     let mut t = WeightTable {
         offsets: vec![0],
@@ -1146,21 +1150,106 @@ fn harmonic_corners(vs: &[u32], t: &mut WeightTable) {
 
 /// The mid-edge points (a child vertex per parent edge); with tags, the child vertices of
 /// [`super::dual::Plan`] ([`dual_creased`]).
-pub(crate) fn mid_edge(p: &Level) -> WeightTable {
+///
+/// Under [`MidEdgeWeights::Improved`] the points of the edges of the faces
+/// [`ImprovedMidEdge`] selects take [`MidEdge::improved_weights`].
+pub(crate) fn mid_edge(p: &Level, weights: MidEdgeWeights) -> WeightTable {
+    let mut improved = ImprovedMidEdge::new(p, weights);
     if super::dual::has_tags(p) {
-        return dual_creased(p, krpa_scheme::SchemeKind::MidEdge);
+        return dual_creased(p, krpa_scheme::SchemeKind::MidEdge, &mut improved);
     }
     let mut t = WeightTable {
         offsets: vec![0],
         ..WeightTable::default()
     };
     let [wa, wb] = MidEdge::EDGE;
+    let mut terms = Vec::new();
     for e in 0..p.num_edges() {
+        if improved.row(p, e, &mut terms) {
+            t.push(&terms);
+            continue;
+        }
         let (f0, c0, _) = edge_corners(p, e);
         let (a, b) = (p.face_verts[c0], p.face_verts[next_corner(p, f0, c0)]);
         t.push(&[(a, wa), (b, wb)]);
     }
     t
+}
+
+/// The faces whose edge points take the improved mid-edge mask
+/// ([`MidEdgeWeights::Improved`]): faces of `n != 4` sides, not holes, whose edges are all
+/// interior, manifold and smooth (sharpness 0) and whose vertices are manifold and smooth,
+/// so that the face's new vertices depend on its own vertices only and its mode analysis
+/// holds. An edge takes the mask of such a face only when its other face is not one too
+/// (two such faces touch only in the first steps, before quads separate them); otherwise it
+/// keeps its midpoint. Masks are cached per face size.
+pub(crate) struct ImprovedMidEdge {
+    /// Per face: whether it takes the improved mask (empty under the basic weights).
+    faces: Vec<bool>,
+    /// The mask of each face size met so far ([`MidEdge::improved_weights`]).
+    masks: std::collections::BTreeMap<usize, Vec<f64>>,
+}
+
+impl ImprovedMidEdge {
+    pub(crate) fn new(p: &Level, weights: MidEdgeWeights) -> Self {
+        let faces = match weights {
+            MidEdgeWeights::Basic => Vec::new(),
+            MidEdgeWeights::Improved => (0..p.num_faces())
+                .map(|f| {
+                    let smooth_vertex = |v: u32| {
+                        let v = v as usize;
+                        // not a weight: sharpness zero means smooth
+                        p.vertex_sharpness(v) == 0.0 && !p.is_vertex_non_manifold(v)
+                    };
+                    let smooth_edge = |e: u32| {
+                        let e = e as usize;
+                        // not a weight: two faces, sharpness zero
+                        p.edge_faces(e).len() == 2 && p.edge_sharpness(e) == 0.0
+                    };
+                    p.face_vertices(f).len() != 4 // not a weight: the regular face size
+                        && !p.is_face_hole(f)
+                        && p.face_vertices(f).iter().all(|&v| smooth_vertex(v))
+                        && p.face_edges(f).iter().all(|&e| smooth_edge(e))
+                })
+                .collect(),
+        };
+        Self {
+            faces,
+            masks: std::collections::BTreeMap::new(),
+        }
+    }
+
+    /// Writes the improved row of edge `e` to `terms` and returns `true`, or returns
+    /// `false` when the edge keeps its midpoint.
+    pub(crate) fn row(&mut self, p: &Level, e: usize, terms: &mut Vec<(u32, f64)>) -> bool {
+        let Some((f, c)) = self.mask_face(p, e) else {
+            return false;
+        };
+        let vs = p.face_vertices(f);
+        let (n, j) = (vs.len(), c - p.face_offsets[f] as usize);
+        let mask = self.masks.entry(n).or_insert_with(|| {
+            let mut w = Vec::new();
+            MidEdge::improved_weights(n, &mut w);
+            w
+        });
+        terms.clear();
+        terms.extend(mask.iter().enumerate().map(|(k, &w)| (vs[(j + k) % n], w)));
+        true
+    }
+
+    /// The face whose improved mask gives edge `e`'s point, with the corner of `e` in it;
+    /// `None` when the point is the midpoint.
+    pub(crate) fn mask_face(&self, p: &Level, e: usize) -> Option<(usize, usize)> {
+        if self.faces.is_empty() {
+            return None;
+        }
+        match edge_corners(p, e) {
+            (f0, c0, Some((f1, c1))) if self.faces[f0] != self.faces[f1] => {
+                Some(if self.faces[f0] { (f0, c0) } else { (f1, c1) })
+            }
+            _ => None,
+        }
+    }
 }
 
 /// The weights of a dual step from a level with tags, child vertex by child vertex of
@@ -1174,7 +1263,11 @@ pub(crate) fn mid_edge(p: &Level) -> WeightTable {
 /// Chaikin point near the corner, an interior vertex towards the vertex, each by `s / m`
 /// for the corner's `m` such features. (A mid-edge point is the mean of its edge's two
 /// Chaikin points, so a semi-sharp edge moves no mid-edge point.)
-fn dual_creased(p: &Level, scheme: krpa_scheme::SchemeKind) -> WeightTable {
+fn dual_creased(
+    p: &Level,
+    scheme: krpa_scheme::SchemeKind,
+    improved: &mut ImprovedMidEdge,
+) -> WeightTable {
     use super::dual::{Plan, Point, is_interior};
     let plan = Plan::new(p, scheme);
     let mut t = WeightTable {
@@ -1194,6 +1287,7 @@ fn dual_creased(p: &Level, scheme: krpa_scheme::SchemeKind) -> WeightTable {
                 terms.extend_from_slice(&[(near, chaikin[0]), (far, chaikin[1])]);
             }
             Point::Vertex(v) => terms.push((v, 1.0)), // not a weight: a corner is kept
+            Point::Middle(e) if improved.row(p, e as usize, &mut terms) => {}
             Point::Middle(e) => {
                 let [wa, wb] = MidEdge::EDGE;
                 let (f0, c0, _) = edge_corners(p, e as usize);
