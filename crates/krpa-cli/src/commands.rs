@@ -13,7 +13,7 @@ use crate::engine;
 use crate::engine::Laps;
 use crate::meshio::{Format, read_mesh, write_file, write_mesh, write_mesh_with};
 use crate::own;
-use crate::{Boundary, CliError, Creasing, LoopWeights, Scheme};
+use crate::{Boundary, CliError, Creasing, LoopWeights, MidEdgeWeights, Scheme};
 
 /// Arguments of `krpa subdivide`.
 pub struct SubdivideArgs {
@@ -22,6 +22,7 @@ pub struct SubdivideArgs {
     pub boundary: Option<Boundary>,
     pub creasing: Option<Creasing>,
     pub loop_weights: Option<LoopWeights>,
+    pub mid_edge_weights: Option<MidEdgeWeights>,
     pub fvar_mode: Option<krpa_scheme::FVarLinearInterpolation>,
     pub limit: bool,
     pub threads: Option<u32>,
@@ -86,6 +87,12 @@ pub fn subdivide(a: &SubdivideArgs) -> Result<(), CliError> {
             a.scheme.name()
         ));
     }
+    if a.mid_edge_weights.is_some() && a.scheme != Scheme::MidEdge {
+        crate::warn(format!(
+            "--mid-edge-weights applies to mid-edge only; ignored for {}",
+            a.scheme.name()
+        ));
+    }
     if let Some(own) = own::own(a.scheme) {
         if a.limit && !own.has_limit() {
             return Err(CliError::Internal(format!(
@@ -118,7 +125,14 @@ pub fn subdivide(a: &SubdivideArgs) -> Result<(), CliError> {
                 a.memory_budget,
                 a.stats,
                 a.limit,
-                (a.boundary, a.creasing),
+                (
+                    a.boundary,
+                    a.creasing,
+                    a.mid_edge_weights.map(|w| match w {
+                        MidEdgeWeights::Basic => krpa_scheme::MidEdgeWeights::Basic,
+                        MidEdgeWeights::Improved => krpa_scheme::MidEdgeWeights::Improved,
+                    }),
+                ),
             )
         });
         let mut r = r?;
@@ -404,7 +418,7 @@ pub fn render(a: &RenderArgs) -> Result<(), CliError> {
             krpa_subdiv::DEFAULT_MEMORY_BUDGET,
             false,
             false,
-            (None, None),
+            (None, None, None),
         )?
         .data;
     } else if let (Some(s), Some(levels)) = (a.scheme, a.levels) {

@@ -269,6 +269,15 @@ pub enum LoopWeights {
     Warren,
 }
 
+/// The mid-edge scheme's weights.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum MidEdgeWeights {
+    /// Every new vertex at its edge's midpoint (Peters and Reif's basic scheme, OpenMesh's).
+    Basic,
+    /// The improved circulant mask at faces of other than four sides.
+    Improved,
+}
+
 /// `WIDTHxHEIGHT`, checked against the renderer's own limits (with the supersampling
 /// `render` uses), so that every size accepted here renders.
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
@@ -315,6 +324,11 @@ The output is the last level: its faces (hole faces stay, tagged `t hole`, as Op
         /// (3 / (8 n)); --scheme loop only. No file tag holds it.
         #[arg(long, value_enum)]
         loop_weights: Option<LoopWeights>,
+        /// The mid-edge scheme's weights: basic (every new vertex at its edge's midpoint;
+        /// default) or improved (at faces of other than four sides a circulant mask that
+        /// gives the regular contraction 1/2 per two steps); --scheme mid-edge only.
+        #[arg(long, value_enum)]
+        mid_edge_weights: Option<MidEdgeWeights>,
         /// Interpolation of the texture coordinates (OBJ `vt`, refined as face-varying data
         /// with their seams): none, corners-only, corners-plus1, corners-plus2, boundaries
         /// or all (default: the file's facevaryinginterpolateboundary tag, else all).
@@ -490,6 +504,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
             boundary,
             creasing,
             loop_weights,
+            mid_edge_weights,
             fvar_mode,
             limit,
             threads,
@@ -504,6 +519,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
             boundary,
             creasing,
             loop_weights,
+            mid_edge_weights,
             fvar_mode,
             limit,
             threads,

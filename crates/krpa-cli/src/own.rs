@@ -74,7 +74,8 @@ fn nanos(t: Instant) -> u64 {
 /// Refines `data` (named `name`) `levels` times with `scheme`. For the schemes with crease
 /// rules ([`SchemeKind::supports_creases`](krpa_scheme::SchemeKind::supports_creases):
 /// sqrt3, butterfly, kobbelt, doo-sabin and mid-edge) the file's crease and corner tags and its crease method go
-/// to the refiner (`flags`, `--boundary` and `--creasing`, over the file's tags; boundary
+/// to the refiner (`flags`, `--boundary` and `--creasing`, over the file's tags, and
+/// `--mid-edge-weights`; boundary
 /// mode `none` is not built for them and falls back to edge-only with a warning), and the
 /// result carries the decayed tags; the other schemes ignore creases and corners with a
 /// warning on stderr. Hole tags are bad input, since refining the hole faces would change
@@ -102,7 +103,11 @@ pub fn subdivide(
     budget: usize,
     count_edges: bool,
     limit: bool,
-    flags: (Option<Boundary>, Option<Creasing>),
+    flags: (
+        Option<Boundary>,
+        Option<Creasing>,
+        Option<krpa_scheme::MidEdgeWeights>,
+    ),
 ) -> Result<Subdivided, CliError> {
     let t = Instant::now();
     let tags = &data.tags;
@@ -129,6 +134,9 @@ pub fn subdivide(
             ));
             options.boundary = BoundaryInterpolation::EdgeOnly;
         }
+    }
+    if let Some(w) = flags.2 {
+        options.mid_edge_weights = w;
     }
     // The engine on the mesh with its creases and corners where the scheme has them, else
     // without tags: positions as they are.
@@ -204,8 +212,18 @@ mod tests {
             (Scheme::InterpolatingSqrt3, 12),
         ] {
             let own = own(s).unwrap();
-            let r =
-                subdivide(&data, "t", s, own, 1, usize::MAX, true, false, (None, None)).unwrap();
+            let r = subdivide(
+                &data,
+                "t",
+                s,
+                own,
+                1,
+                usize::MAX,
+                true,
+                false,
+                (None, None, None),
+            )
+            .unwrap();
             assert_eq!(r.output.faces, faces, "{s:?}");
             assert_eq!(r.input.edges, 6);
         }

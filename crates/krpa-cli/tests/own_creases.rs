@@ -135,3 +135,72 @@ fn dual_schemes_take_crease_and_corner_tags() {
     takes_tags("doo-sabin", SchemeKind::DooSabin, &shapes, 2);
     takes_tags("mid-edge", SchemeKind::MidEdge, &shapes, 2);
 }
+
+/// `--mid-edge-weights improved` reaches the library's options: the output equals the
+/// engine with `MidEdgeWeights::Improved`, differs from the default (basic), `basic` is
+/// the default, and other schemes warn and ignore the flag.
+#[test]
+fn mid_edge_weights_reach_the_engine() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let input = data("osd-shapes/catmark_pyramid.obj");
+    let base = parse(Path::new(&input));
+    let library = |w: krpa_scheme::MidEdgeWeights| -> Vec<[f64; 3]> {
+        let d =
+            TopologyDescriptor::new(base.positions.len(), &base.face_sizes, &base.face_vertices);
+        let o = Options::default().with_mid_edge_weights(w);
+        let mut r = Refiner::new(SchemeKind::MidEdge, o, &d).expect("refiner");
+        r.refine_uniform(3).expect("refine");
+        PrimvarRefiner::new(&r)
+            .interpolate_all(&base.positions)
+            .expect("interpolate")
+            .pop()
+            .expect("level")
+    };
+    let mut outs = Vec::new();
+    for flag in [None, Some("basic"), Some("improved")] {
+        let out = dir.path().join(format!("{flag:?}.obj"));
+        let mut args = vec!["subdivide", "--scheme", "mid-edge", "--levels", "3"];
+        if let Some(f) = flag {
+            args.extend(["--mid-edge-weights", f]);
+        }
+        args.extend([input.as_str(), "-o", out.to_str().expect("path")]);
+        let o = krpa(&args);
+        assert_eq!(
+            o.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        outs.push(parse(&out).positions);
+    }
+    let (basic, improved) = (
+        library(krpa_scheme::MidEdgeWeights::Basic),
+        library(krpa_scheme::MidEdgeWeights::Improved),
+    );
+    compare_points(&outs[0], &basic, 1e-12, None).expect("default is basic");
+    compare_points(&outs[1], &basic, 1e-12, None).expect("basic");
+    compare_points(&outs[2], &improved, 1e-12, None).expect("improved");
+    assert!(
+        compare_points(&outs[2], &basic, 1e-6, None).is_err(),
+        "improved equals basic"
+    );
+    let out = dir.path().join("doo_sabin_with_mid_edge_weights.obj");
+    let o = krpa(&[
+        "subdivide",
+        "--scheme",
+        "doo-sabin",
+        "--levels",
+        "1",
+        "--mid-edge-weights",
+        "improved",
+        &input,
+        "-o",
+        out.to_str().expect("path"),
+    ]);
+    assert_eq!(o.status.code(), Some(0));
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        e.contains("--mid-edge-weights applies to mid-edge only"),
+        "{e}"
+    );
+}

@@ -399,7 +399,7 @@ fn refined_own(d: &ObjData, scheme: crate::Scheme, levels: u32) -> Result<ObjDat
         krpa_subdiv::DEFAULT_MEMORY_BUDGET,
         false,
         false,
-        (None, None),
+        (None, None, None),
     )
     .map(|s| s.data)
     .map_err(|e| match e {
