@@ -1108,6 +1108,42 @@ fn gallery_files_exist_decode_and_are_deterministic() {
     let mut listed = files.clone();
     listed.sort();
     assert_eq!(present, listed);
+    gallery_limit_figures_are_non_trivial(a.path(), &files);
+}
+
+/// The limit-surface figures of issue 14 are listed and drawn: each PNG shows a large
+/// shaded surface with many colours, the curvature map has both ends of its colour bar,
+/// and the caption carries the computed legend.
+fn gallery_limit_figures_are_non_trivial(dir: &Path, files: &[String]) {
+    for stem in ["limit_extraordinary_iso", "mean_curvature"] {
+        let f = format!("{stem}.png");
+        assert!(files.contains(&f), "{stem} not listed: {files:?}");
+        let bytes = std::fs::read(dir.join(&f)).expect("png");
+        let pm = tiny_skia::Pixmap::decode_png(&bytes).expect("decode");
+        assert!(pm.width() >= 400 && pm.height() >= 300, "{stem}");
+        let px: Vec<[u8; 3]> = pm
+            .data()
+            .chunks_exact(4)
+            .map(|c| [c[0], c[1], c[2]])
+            .collect();
+        let drawn = px.iter().filter(|p| **p != [255, 255, 255]).count();
+        assert!(
+            drawn * 8 > px.len(),
+            "{stem}: {drawn} of {} pixels drawn",
+            px.len()
+        );
+        let distinct: std::collections::HashSet<_> = px.iter().collect();
+        assert!(distinct.len() > 200, "{stem}: {} colours", distinct.len());
+        if stem == "mean_curvature" {
+            // The bar's end colours: blue (40, 80, 190) and red (200, 45, 35) mixed in.
+            let red = px.iter().any(|p| p[0] > 180 && p[1] < 90 && p[2] < 90);
+            let blue = px.iter().any(|p| p[2] > 170 && p[0] < 90);
+            assert!(red && blue, "{stem}: colour bar missing");
+        }
+    }
+    let html = std::fs::read_to_string(dir.join("index.html")).expect("index");
+    assert!(html.contains("Colour bar (right): mean curvature from -"));
+    assert!(html.contains("lambda_4 / lambda_2^2 = "));
 }
 
 /// PLY keeps texture coordinates (per corner at the real UV seams of the production meshes)

@@ -4,6 +4,7 @@
 
 mod curves;
 mod implicit;
+mod limit;
 mod meshes;
 mod surfaces;
 mod triangles;
@@ -56,6 +57,7 @@ fn figures() -> Vec<Figure> {
     f.extend(meshes::figures());
     f.extend(implicit::figures());
     f.extend(surfaces::figures());
+    f.extend(limit::figures());
     f.extend(triangles::figures());
     f
 }
