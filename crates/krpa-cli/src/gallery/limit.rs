@@ -154,6 +154,9 @@ fn bolt() -> Cage {
     }
 }
 
+/// A polyline of z-up points.
+type Polyline = Vec<[f64; 3]>;
+
 /// Samples per side of each base face's evaluation grid.
 const GRID: usize = 17;
 
@@ -202,7 +205,7 @@ fn normals(pts: &[LimitPoint]) -> Vec<[f64; 3]> {
 
 /// The iso-parameter lines of each face grid: every fourth sample line (u, v = 0, 1/4,
 /// 1/2, 3/4, 1) thin, and the face boundaries, as two polyline sets.
-fn iso_and_borders(pts: &[LimitPoint]) -> (Vec<Vec<[f64; 3]>>, Vec<Vec<[f64; 3]>>) {
+fn iso_and_borders(pts: &[LimitPoint]) -> (Vec<Polyline>, Vec<Polyline>) {
     let (mut iso, mut border) = (Vec::new(), Vec::new());
     for f in 0..pts.len() / (GRID * GRID) {
         let p = |i: usize, j: usize| pts[f * GRID * GRID + j * GRID + i].position;

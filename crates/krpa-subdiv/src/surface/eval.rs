@@ -701,6 +701,13 @@ impl LimitSurface {
     /// are the vertex's limit tangents and [`LimitPoint::irregular`] is set: the parametric
     /// derivatives there are zero for valence 3 and unbounded above 4 (they scale as `(2 lambda)^k` with `lambda` the
     /// subdominant eigenvalue, see [`SubdivisionMatrix`](crate::SubdivisionMatrix)).
+    /// At darts and at boundary vertices with other than the regular number of faces (2
+    /// for Catmull-Clark, 3 for Loop), where OpenSubdiv's masks are not the limit, the
+    /// position and the tangents come from the eigen-analysis of the vertex's own one-ring
+    /// subdivision matrix (dominant and subdominant left eigenvectors, once the sharpness
+    /// has decayed), so the normal is the limit of the normals along the face
+    /// (`tests/surface_corner_normals.rs`). At interior vertices of valence 2 the tangents
+    /// are still the masks of the last local level, and not exact.
     ///
     /// Precision: within `2^-k` of an irregular vertex the point is found at depth `k` of
     /// the local refinement, where the control points differ by about `2^-k` of the face;
@@ -1482,12 +1489,29 @@ pub(crate) fn vertex_limit(
     let lev = r.level(0);
     if !force {
         let settled = |x: f32| x == 0.0 || x >= SHARPNESS_INFINITE;
-        if refine_on
-            || !settled(lev.vertex_sharpness(v))
-            || lev
+        let is_settled = settled(lev.vertex_sharpness(v))
+            && lev
                 .vertex_edges(v)
                 .iter()
-                .any(|&e| !settled(lev.edge_sharpness(e as usize)))
+                .all(|&e| settled(lev.edge_sharpness(e as usize)));
+        // Where the scheme's masks are not the limit (darts, interior valence 2, boundary
+        // vertices with other than the regular number of faces): the position and tangent
+        // plane from the eigen-analysis of the vertex's own subdivision matrix.
+        if !refine_on
+            && is_settled
+            && super::corner::needs_eigen_limit(r, v)
+            && let Some([position, du, dv]) = super::corner::eigen_limit(r, pts, v)
+        {
+            return Ok(Some(LimitPoint {
+                position,
+                du,
+                dv,
+                irregular: true,
+                ..LimitPoint::default()
+            }));
+        }
+        if refine_on
+            || !is_settled
             || lev.vertex_rule(v) == Rule::Dart
             || (lev.vertex_rule(v) == Rule::Smooth && lev.is_vertex_boundary(v))
             // Interior valence 2: the level-0 limit mask is not the limit there (the

@@ -45,6 +45,7 @@
 //! Not built yet: Stam's eigenbasis method for Loop (pieces next to one extraordinary
 //! vertex are refined locally instead).
 
+mod corner;
 mod curvature;
 mod eval;
 mod fvar;
