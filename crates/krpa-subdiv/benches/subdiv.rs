@@ -11,8 +11,10 @@
 //!   default); `opensubdiv` builds the full last level.
 //! * `loop/torus20k/L<n>`: the same for Loop on a 20 000-triangle torus.
 //! * `stencil_build/<mesh>/L<n>`: refinement plus the stencil table of level `n`.
-//! * `stencil_apply/<mesh>/L<n>`: applying that table to the base positions. Throughput:
-//!   stencils.
+//! * `stencil_apply/<mesh>/L<n>`: applying that table to the base positions (f64 output):
+//!   `krpa` (`StencilTable::apply`, CSR), `krpa_compact` (`CompactStencilTable`, f64
+//!   weights), `krpa_f32` (f32 weights) into a buffer and `krpa_f32_vec` into a new vector,
+//!   against `Far::StencilTableReal<double>::UpdateValues`. Throughput: stencils.
 //!
 //! * `hostile/<case>/<n>` (issue 12): inputs that used to take quadratic time, at four sizes
 //!   each so that the slope shows (throughput: elements of the input, so a flat figure
@@ -36,7 +38,7 @@ use criterion::{BenchmarkGroup, Criterion, Throughput};
 use ffi_ref::osd_bench::Prepared;
 use ffi_ref::{Boundary, MeshSoup, OsdOptions};
 use krpa_scheme::{Options, SchemeKind};
-use krpa_subdiv::{PrimvarRefiner, Refiner, StencilTable, TopologyDescriptor};
+use krpa_subdiv::{PrimvarRefiner, Refiner, StencilPrecision, StencilTable, TopologyDescriptor};
 use krpa_testkit::bench::CpuTime;
 use std::hint::black_box;
 
@@ -94,10 +96,19 @@ fn cpu_mode() -> bool {
 }
 
 /// Runs `f` single-threaded (`krpa`) and, with the rayon feature, on two threads (`krpa_2t`).
-fn krpa_functions<M: Measurement>(g: &mut BenchmarkGroup<'_, M>, mut f: impl FnMut() + Send) {
+fn krpa_functions<M: Measurement>(g: &mut BenchmarkGroup<'_, M>, f: impl FnMut() + Send) {
+    krpa_functions_named(g, "krpa", f);
+}
+
+/// [`krpa_functions`] under the names `name` and `name_2t`.
+fn krpa_functions_named<M: Measurement>(
+    g: &mut BenchmarkGroup<'_, M>,
+    name: &str,
+    mut f: impl FnMut() + Send,
+) {
     #[cfg(feature = "rayon")]
     {
-        for (name, threads) in [("krpa", 1), ("krpa_2t", 2)] {
+        for threads in [1, 2] {
             if threads > 1 && cpu_mode() {
                 continue;
             }
@@ -105,11 +116,16 @@ fn krpa_functions<M: Measurement>(g: &mut BenchmarkGroup<'_, M>, mut f: impl FnM
                 .num_threads(threads)
                 .build()
                 .expect("thread pool");
-            g.bench_function(name, |b| b.iter(|| pool.install(&mut f)));
+            let id = if threads > 1 {
+                format!("{name}_2t")
+            } else {
+                name.to_string()
+            };
+            g.bench_function(id, |b| b.iter(|| pool.install(&mut f)));
         }
     }
     #[cfg(not(feature = "rayon"))]
-    g.bench_function("krpa", |b| b.iter(&mut f));
+    g.bench_function(name, |b| b.iter(&mut f));
 }
 
 fn refine_group<M: Measurement>(
@@ -228,11 +244,27 @@ fn stencils<M: Measurement>(c: &mut Criterion<M>) {
                 assert!((a[k] - b[k]).abs() <= 1e-9 * (1.0 + b[k].abs()));
             }
         }
+        let compact = ours.to_compact(StencilPrecision::F64).expect("compact");
+        let compact32 = ours.to_compact(StencilPrecision::F32).expect("compact f32");
+        let mut out3 = vec![[0.0f64; 3]; ours.len()];
+        compact.apply(base, &mut out3).expect("apply");
+        assert!(out3 == out, "{name}: compact f64 differs from the table");
         let mut g = c.benchmark_group(format!("stencil_apply/{name}/L{level}"));
         g.throughput(Throughput::Elements(n));
         krpa_functions(&mut g, || {
             ours.apply(base, &mut out).expect("apply");
             black_box(&out);
+        });
+        krpa_functions_named(&mut g, "krpa_compact", || {
+            compact.apply(base, &mut out3).expect("apply");
+            black_box(&out3);
+        });
+        krpa_functions_named(&mut g, "krpa_f32", || {
+            compact32.apply(base, &mut out3).expect("apply");
+            black_box(&out3);
+        });
+        krpa_functions_named(&mut g, "krpa_f32_vec", || {
+            black_box(compact32.apply_to_vec(base).expect("apply"));
         });
         g.bench_function("opensubdiv", |b| {
             b.iter(|| {

@@ -20,7 +20,9 @@
 //!   f64) level by level, including semi-sharp creases and their fractional blends, and
 //!   [`PrimvarRefiner::limit`] for limit positions and tangents at the vertices of a level;
 //! * [`StencilTable`]: refined and limit points as weighted sums of the base points, with
-//!   [`StencilTable::apply`] for repeated evaluation;
+//!   [`StencilTable::apply`] for repeated evaluation, and [`CompactStencilTable`] (runs of
+//!   equal-size rows, 16-bit indices, `f32` or `f64` weights: [`StencilPrecision`]) for
+//!   moving fewer bytes per application;
 //! * [`sqrt3`], [`doo_sabin`], [`butterfly`], [`mid_edge`], [`kobbelt`] and
 //!   [`interpolating_sqrt3`]: the schemes OpenSubdiv lacks as one-call functions returning
 //!   every level as a [`PolyMesh`], run on the same engine ([`Refiner`] with their splits:
@@ -112,7 +114,7 @@ pub use refine::{
 };
 pub use sharpness::{SharpEdge, SharpFeatures, SharpVertex};
 pub use sqrt3::{sqrt3, sqrt3_limit, sqrt3_with_budget};
-pub use stencil::StencilTable;
+pub use stencil::{CompactStencilTable, StencilPrecision, StencilTable};
 #[cfg(feature = "patch")]
 pub use surface::PatchExport;
 pub use surface::{

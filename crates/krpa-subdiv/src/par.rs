@@ -107,3 +107,23 @@ pub(crate) fn extend_indexed<T: Send, S>(
         out.extend(items.map(|i| f(&mut state, i)));
     }
 }
+
+/// `f(state, i)` for every `i < n`, in order, potentially in parallel (each task with its
+/// own `init()` state, scratch space only): for a few coarse tasks whose results the caller
+/// joins, such as the chunks of rows of a stencil step.
+pub(crate) fn map_tasks<T: Send, S>(
+    n: usize,
+    init: impl Fn() -> S + Sync + Send,
+    f: impl Fn(&mut S, usize) -> T + Sync + Send,
+) -> Vec<T> {
+    #[cfg(feature = "rayon")]
+    {
+        use rayon::prelude::*;
+        (0..n).into_par_iter().map_init(init, f).collect()
+    }
+    #[cfg(not(feature = "rayon"))]
+    {
+        let mut state = init();
+        (0..n).map(|i| f(&mut state, i)).collect()
+    }
+}

@@ -1,5 +1,10 @@
 //! Stencil tables: refined or limit points as weighted sums of the base points.
 
+mod compact;
+mod kernel;
+
+pub use compact::{CompactStencilTable, StencilPrecision};
+
 use crate::primvar::{Sink, interpolate_step};
 use crate::{Primvar, Refiner, SubdivError};
 
@@ -53,60 +58,149 @@ impl Rows {
     }
 }
 
-struct StencilSink<'a> {
-    parent: &'a Rows,
-    child: Rows,
-    acc: Vec<f64>,
-    touched: Vec<u32>,
-}
-
-impl StencilSink<'_> {
-    fn add_row(acc: &mut [f64], touched: &mut Vec<u32>, idx: &[u32], w: &[f64], s: f64) {
-        for (&i, &x) in idx.iter().zip(w) {
-            let a = &mut acc[i as usize];
-            // A sum that returns to zero may be listed twice: rows are deduplicated.
-            if *a == 0.0 {
-                touched.push(i);
-            }
-            *a += s * x;
+/// Adds `s` times the row `(idx, w)` to the dense accumulator `acc`, listing in `touched`
+/// the entries that were zero.
+fn add_row(acc: &mut [f64], touched: &mut Vec<u32>, idx: &[u32], w: &[f64], s: f64) {
+    for (&i, &x) in idx.iter().zip(w) {
+        let a = &mut acc[i as usize];
+        // A sum that returns to zero may be listed twice: rows are deduplicated.
+        if *a == 0.0 {
+            touched.push(i);
         }
+        *a += s * x;
     }
 }
 
-impl Sink for StencilSink<'_> {
-    fn begin(&mut self, _dst: usize) {
-        self.touched.clear();
+/// Moves the nonzero sums of `acc` at the `touched` entries (in index order) to `idx` /
+/// `w`, leaving `acc` zero; returns how many there were.
+fn take_row(acc: &mut [f64], touched: &mut Vec<u32>, idx: &mut Vec<u32>, w: &mut Vec<f64>) -> u32 {
+    touched.sort_unstable();
+    touched.dedup();
+    let start = idx.len();
+    for &i in touched.iter() {
+        let a = core::mem::take(&mut acc[i as usize]);
+        if a != 0.0 {
+            idx.push(i);
+            w.push(a);
+        }
+    }
+    (idx.len() - start) as u32
+}
+
+/// One term of a child vertex: `w` times parent vertex `src` or (with `child`) the finished
+/// child vertex `src`.
+#[derive(Clone, Copy)]
+struct Term {
+    src: u32,
+    child: bool,
+    w: f64,
+}
+
+/// A sink that records one refinement step's terms, child vertex by child vertex in the
+/// order the masks give them, and the depth of each child: 0 when it reads parent vertices
+/// only, otherwise one more than the deepest child vertex it reads (Catmull-Clark's edge
+/// and vertex points read the face points: depth 1).
+struct Recorder {
+    start: Vec<usize>,
+    len: Vec<usize>,
+    depth: Vec<u32>,
+    terms: Vec<Term>,
+    current: u32,
+}
+
+impl Recorder {
+    fn new(n: usize) -> Self {
+        Recorder {
+            start: vec![0; n],
+            len: vec![0; n],
+            depth: vec![0; n],
+            terms: Vec::new(),
+            current: 0,
+        }
+    }
+    fn terms(&self, dst: usize) -> &[Term] {
+        &self.terms[self.start[dst]..self.start[dst] + self.len[dst]]
+    }
+}
+
+impl Sink for Recorder {
+    fn begin(&mut self, dst: usize) {
+        self.start[dst] = self.terms.len();
+        self.current = 0;
     }
     fn parent(&mut self, _dst: usize, src: usize, w: f64) {
-        let (i, x) = self.parent.row(src);
-        Self::add_row(&mut self.acc, &mut self.touched, i, x, w);
+        self.terms.push(Term {
+            src: src as u32,
+            child: false,
+            w,
+        });
     }
     fn child(&mut self, _dst: usize, other: usize, w: f64) {
-        let s = self.child.start[other] as usize;
-        let e = s + self.child.len[other] as usize;
-        for k in s..e {
-            let i = self.child.idx[k];
-            let x = self.child.w[k];
-            let a = &mut self.acc[i as usize];
-            if *a == 0.0 {
-                self.touched.push(i);
-            }
-            *a += w * x;
-        }
+        self.terms.push(Term {
+            src: other as u32,
+            child: true,
+            w,
+        });
+        self.current = self.current.max(self.depth[other] + 1);
     }
     fn end(&mut self, dst: usize) {
-        self.touched.sort_unstable();
-        self.touched.dedup();
-        self.child.start[dst] = self.child.idx.len() as u32;
-        for &i in &self.touched {
-            let a = core::mem::take(&mut self.acc[i as usize]);
-            if a != 0.0 {
-                self.child.idx.push(i);
-                self.child.w.push(a);
-            }
-        }
-        self.child.len[dst] = self.child.idx.len() as u32 - self.child.start[dst];
+        self.len[dst] = self.terms.len() - self.start[dst];
+        self.depth[dst] = self.current;
     }
+}
+
+/// The stencils of one step's child vertices over the base vertices: the rows of the
+/// recorded terms composed with the stencils `parent` of the parent vertices (and with the
+/// child rows already formed), depth by depth, the rows of one depth in parallel chunks.
+/// Each row is formed from its terms in their recorded order, so the result does not depend
+/// on the number of threads (nor on the chunking).
+fn compose_step(parent: &Rows, rec: &Recorder, nb: usize) -> Rows {
+    let n = rec.start.len();
+    let mut child = Rows {
+        start: vec![0; n],
+        len: vec![0; n],
+        idx: Vec::new(),
+        w: Vec::new(),
+    };
+    let chunk = crate::par::CHUNK;
+    let max_depth = rec.depth.iter().copied().max().unwrap_or(0);
+    for d in 0..=max_depth {
+        let rows: Vec<usize> = (0..n).filter(|&i| rec.depth[i] == d).collect();
+        let done = &child;
+        let parts = crate::par::map_tasks(
+            rows.len().div_ceil(chunk),
+            || (vec![0.0; nb], Vec::new()),
+            |(acc, touched), c| {
+                let mine = &rows[c * chunk..((c + 1) * chunk).min(rows.len())];
+                let (mut lens, mut idx, mut w) = (Vec::with_capacity(mine.len()), vec![], vec![]);
+                for &dst in mine {
+                    touched.clear();
+                    for t in rec.terms(dst) {
+                        let (i, x) = if t.child {
+                            done.row(t.src as usize)
+                        } else {
+                            parent.row(t.src as usize)
+                        };
+                        add_row(acc, touched, i, x, t.w);
+                    }
+                    lens.push(take_row(acc, touched, &mut idx, &mut w));
+                }
+                (lens, idx, w)
+            },
+        );
+        for (c, (lens, idx, w)) in parts.into_iter().enumerate() {
+            let mut at = child.idx.len() as u32;
+            for (j, l) in lens.into_iter().enumerate() {
+                let dst = rows[c * chunk + j];
+                child.start[dst] = at;
+                child.len[dst] = l;
+                at += l;
+            }
+            child.idx.extend(idx);
+            child.w.extend(w);
+        }
+    }
+    child
 }
 
 impl StencilTable {
@@ -143,24 +237,14 @@ impl StencilTable {
         let mut rows = Rows::identity(nb);
         for l in 1..=level {
             let n = refiner.num_vertices(l);
-            let mut sink = StencilSink {
-                parent: &rows,
-                child: Rows {
-                    start: vec![0; n],
-                    len: vec![0; n],
-                    idx: Vec::new(),
-                    w: Vec::new(),
-                },
-                acc: vec![0.0; nb],
-                touched: Vec::new(),
-            };
+            let mut rec = Recorder::new(n);
             match refiner.weight_table(l - 1) {
                 // The step's weight table, row by row.
                 Some(t) => {
                     for i in 0..t.len() {
-                        sink.begin(i);
-                        t.for_each_term(i, |parent, w| sink.parent(i, parent, w));
-                        sink.end(i);
+                        rec.begin(i);
+                        t.for_each_term(i, |parent, w| rec.parent(i, parent, w));
+                        rec.end(i);
                     }
                 }
                 None => {
@@ -171,11 +255,11 @@ impl StencilTable {
                         refiner.level(l - 1),
                         refiner.vertex_rules(l),
                         refiner.refinement(l - 1),
-                        &mut sink,
+                        &mut rec,
                     );
                 }
             }
-            rows = sink.child;
+            rows = compose_step(&rows, &rec, nb);
         }
         Ok(rows)
     }
@@ -279,18 +363,10 @@ impl StencilTable {
                 touched.clear();
                 for &(v, w) in terms {
                     let (i, x) = rows.row(v as usize);
-                    StencilSink::add_row(&mut acc, &mut touched, i, x, w);
+                    add_row(&mut acc, &mut touched, i, x, w);
                 }
-                touched.sort_unstable();
-                touched.dedup();
                 let tab = &mut out[k];
-                for &i in &touched {
-                    let a = core::mem::take(&mut acc[i as usize]);
-                    if a != 0.0 {
-                        tab.indices.push(i);
-                        tab.weights.push(a);
-                    }
-                }
+                take_row(&mut acc, &mut touched, &mut tab.indices, &mut tab.weights);
                 tab.offsets.push(tab.indices.len() as u32);
             }
         });
@@ -454,29 +530,61 @@ impl StencilTable {
         let (all_offsets, indices, weights) =
             (&self.offsets[..], &self.indices[..], &self.weights[..]);
         crate::par::for_chunks(out, |start, chunk| {
+            let Some(first) = chunk.first() else {
+                return;
+            };
+            let mut zero = first.clone();
+            zero.clear();
             let offsets = &all_offsets[start..start + chunk.len() + 1];
             for (o, se) in chunk.iter_mut().zip(offsets.windows(2)) {
                 let (s, e) = (se[0] as usize, se[1] as usize);
-                let (idx, w) = (&indices[s..e], &weights[s..e]);
-                // Two sums in locals (registers for small primvars) taking alternate terms,
-                // so that consecutive additions need not wait for each other; one store.
-                let mut even = o.clone();
-                even.clear();
-                let mut odd = even.clone();
-                let (ki, wi) = (idx.chunks_exact(2), w.chunks_exact(2));
-                let (kr, wr) = (ki.remainder(), wi.remainder());
-                for (k, x) in ki.zip(wi) {
-                    even.add_weighted(&base[k[0] as usize], x[0]);
-                    odd.add_weighted(&base[k[1] as usize], x[1]);
-                }
-                if let (Some(&k), Some(&x)) = (kr.first(), wr.first()) {
-                    even.add_weighted(&base[k as usize], x);
-                }
-                even.add_weighted(&odd, 1.0);
-                *o = even;
+                *o = kernel::row_value(base, &indices[s..e], &weights[s..e], &zero);
             }
         });
         Ok(())
+    }
+
+    /// The stencils applied to `base`, in a new vector: each value written once, in order,
+    /// straight into the vector's storage (no pre-filled buffer; parallel over chunks of
+    /// rows with the `rayon` feature). Equal to [`apply`](Self::apply) bit for bit.
+    ///
+    /// # Errors
+    /// As [`apply`](Self::apply); [`SubdivError::BufferLength`] also for a table of
+    /// (necessarily empty) stencils over no base values, whose zeros have no value to be
+    /// made from.
+    ///
+    /// ```
+    /// # use krpa_subdiv::*; use krpa_scheme::*;
+    /// let r = refine(SchemeKind::Loop, Options::default(), &TopologyDescriptor::new(3, &[3], &[0, 1, 2]), 1).unwrap();
+    /// let st = StencilTable::refined(&r, 1).unwrap();
+    /// let out = st.apply_to_vec(&[0.0f64, 3.0, 6.0]).unwrap();
+    /// assert_eq!((out.len(), out[3]), (6, 1.5));
+    /// assert!(st.apply_to_vec(&[0.0f64]).is_err());
+    /// ```
+    pub fn apply_to_vec<P: Primvar>(&self, base: &[P]) -> Result<Vec<P>, SubdivError> {
+        if base.len() != self.num_base {
+            return Err(SubdivError::BufferLength {
+                what: "stencil sources",
+                expected: self.num_base,
+                found: base.len(),
+            });
+        }
+        crate::primvar::check_finite(0, base)?;
+        let Some(zero) = compact::zero_of(base, self.len())? else {
+            return Ok(Vec::new());
+        };
+        let mut out = Vec::with_capacity(self.len());
+        let (offsets, indices, weights) = (&self.offsets[..], &self.indices[..], &self.weights[..]);
+        crate::par::extend_indexed(
+            &mut out,
+            0..self.len(),
+            || (),
+            |_, i| {
+                let (s, e) = (offsets[i] as usize, offsets[i + 1] as usize);
+                kernel::row_value(base, &indices[s..e], &weights[s..e], &zero)
+            },
+        );
+        Ok(out)
     }
 }
 
@@ -597,5 +705,126 @@ impl StencilTable {
     /// ```
     pub fn num_base(&self) -> usize {
         self.num_base
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The level-by-level composition as it was before the parallel build: one sink that
+    /// forms each row as the masks name its terms.
+    struct SequentialSink<'a> {
+        parent: &'a Rows,
+        child: Rows,
+        acc: Vec<f64>,
+        touched: Vec<u32>,
+    }
+
+    impl Sink for SequentialSink<'_> {
+        fn begin(&mut self, _dst: usize) {
+            self.touched.clear();
+        }
+        fn parent(&mut self, _dst: usize, src: usize, w: f64) {
+            let (i, x) = self.parent.row(src);
+            add_row(&mut self.acc, &mut self.touched, i, x, w);
+        }
+        fn child(&mut self, _dst: usize, other: usize, w: f64) {
+            let (s, e) = (
+                self.child.start[other] as usize,
+                (self.child.start[other] + self.child.len[other]) as usize,
+            );
+            let (i, x) = (self.child.idx[s..e].to_vec(), self.child.w[s..e].to_vec());
+            add_row(&mut self.acc, &mut self.touched, &i, &x, w);
+        }
+        fn end(&mut self, dst: usize) {
+            self.child.start[dst] = self.child.idx.len() as u32;
+            self.child.len[dst] = take_row(
+                &mut self.acc,
+                &mut self.touched,
+                &mut self.child.idx,
+                &mut self.child.w,
+            );
+        }
+    }
+
+    fn sequential(refiner: &Refiner, level: usize) -> StencilTable {
+        let nb = refiner.level(0).num_vertices();
+        let mut rows = Rows::identity(nb);
+        for l in 1..=level {
+            let n = refiner.num_vertices(l);
+            let mut sink = SequentialSink {
+                parent: &rows,
+                child: Rows {
+                    start: vec![0; n],
+                    len: vec![0; n],
+                    idx: Vec::new(),
+                    w: Vec::new(),
+                },
+                acc: vec![0.0; nb],
+                touched: Vec::new(),
+            };
+            match refiner.weight_table(l - 1) {
+                Some(t) => {
+                    for i in 0..t.len() {
+                        sink.begin(i);
+                        t.for_each_term(i, |p, w| sink.parent(i, p, w));
+                        sink.end(i);
+                    }
+                }
+                None => interpolate_step(
+                    refiner.scheme(),
+                    &refiner.options(),
+                    refiner.level(l - 1),
+                    refiner.vertex_rules(l),
+                    refiner.refinement(l - 1),
+                    &mut sink,
+                ),
+            }
+            rows = sink.child;
+        }
+        StencilTable::from_rows(&rows, nb)
+    }
+
+    /// The depth-by-depth build (in chunks, on one and on two threads) equals the
+    /// sequential one-sink composition entry for entry: Catmull-Clark on two production
+    /// meshes with their creases (face points at depth 0, edge and vertex points reading
+    /// them at depth 1), Loop and two table schemes on a triangle torus.
+    #[test]
+    fn parallel_build_equals_sequential_build() {
+        use krpa_scheme::{Options, SchemeKind};
+        let mut cases = Vec::new();
+        for name in ["T-Rex", "Bigguy"] {
+            let path = krpa_testkit::data::data_path(&format!("meshes/{name}.obj"));
+            let soup = krpa_testkit::data::load_obj(&path).expect("mesh").soup;
+            cases.push((SchemeKind::CatmullClark, soup, 2));
+        }
+        let torus = krpa_testkit::shapes::tri_torus(12, 10);
+        for scheme in [SchemeKind::Loop, SchemeKind::Sqrt3, SchemeKind::Butterfly] {
+            cases.push((scheme, torus.clone(), 2));
+        }
+        for (scheme, soup, level) in cases {
+            let creases: Vec<[u32; 2]> = soup.creases.iter().map(|c| [c.0, c.1]).collect();
+            let cs: Vec<f32> = soup.creases.iter().map(|c| c.2).collect();
+            let d = crate::TopologyDescriptor::new(
+                soup.num_vertices(),
+                &soup.face_sizes,
+                &soup.face_indices,
+            )
+            .with_creases(&creases, &cs);
+            let r = crate::refine(scheme, Options::default(), &d, level).expect("refines");
+            let want = sequential(&r, level);
+            assert!(want.len() > 1000, "{scheme:?}: {}", want.len());
+            for threads in [1, 2] {
+                let pool = rayon::ThreadPoolBuilder::new()
+                    .num_threads(threads)
+                    .build()
+                    .expect("pool");
+                let got = pool
+                    .install(|| StencilTable::refined(&r, level))
+                    .expect("st");
+                assert!(got == want, "{scheme:?}, {threads} threads: tables differ");
+            }
+        }
     }
 }
