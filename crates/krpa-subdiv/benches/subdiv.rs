@@ -26,7 +26,8 @@
 //! (`krpa`) and of two threads (`krpa_2t`).
 //!
 //! Run: `cargo bench -p krpa-subdiv --bench subdiv [--features rayon] -- --warm-up-time 1
-//! --measurement-time 3 [filter]`.
+//! --measurement-time 3 [filter]` (`KRPA_BENCH_ONLY=stencil` and the like skip the set-up
+//! of the other families).
 //!
 //! With `KRPA_BENCH_CPU=1` the measurement is the CPU time of the process (user and system,
 //! summed over its threads, `CLOCK_PROCESS_CPUTIME_ID`) instead of wall time, and only
@@ -336,11 +337,24 @@ fn hostile<M: Measurement>(c: &mut Criterion<M>) {
     }
 }
 
+/// A family of groups: its name and the function that sets it up and runs it.
+type Family<M> = (&'static str, fn(&mut Criterion<M>));
+
 fn run<M: Measurement>(mut c: Criterion<M>) {
-    hostile(&mut c);
-    catmark(&mut c);
-    loop_torus(&mut c);
-    stencils(&mut c);
+    // `KRPA_BENCH_ONLY=stencil` (a substring of the family names `hostile`, `catmark`,
+    // `loop`, `stencil`) skips the other families' set-up too, not only their timing.
+    let only = std::env::var("KRPA_BENCH_ONLY").unwrap_or_default();
+    let families: [Family<M>; 4] = [
+        ("hostile", hostile),
+        ("catmark", catmark),
+        ("loop", loop_torus),
+        ("stencil", stencils),
+    ];
+    for (name, family) in families {
+        if name.contains(only.as_str()) {
+            family(&mut c);
+        }
+    }
     c.final_summary();
 }
 
