@@ -11,8 +11,10 @@
 //!   default); `opensubdiv` builds the full last level.
 //! * `loop/torus20k/L<n>`: the same for Loop on a 20 000-triangle torus.
 //! * `stencil_build/<mesh>/L<n>`: refinement plus the stencil table of level `n`.
-//! * `stencil_apply/<mesh>/L<n>`: applying that table to the base positions. Throughput:
-//!   stencils.
+//! * `stencil_apply/<mesh>/L<n>`: applying that table to the base positions (f64 output):
+//!   `krpa` (`StencilTable::apply`, CSR), `krpa_compact` (`CompactStencilTable`, f64
+//!   weights), `krpa_f32` (f32 weights) into a buffer and `krpa_f32_vec` into a new vector,
+//!   against `Far::StencilTableReal<double>::UpdateValues`. Throughput: stencils.
 //!
 //! * `hostile/<case>/<n>` (issue 12): inputs that used to take quadratic time, at four sizes
 //!   each so that the slope shows (throughput: elements of the input, so a flat figure
@@ -24,7 +26,8 @@
 //! (`krpa`) and of two threads (`krpa_2t`).
 //!
 //! Run: `cargo bench -p krpa-subdiv --bench subdiv [--features rayon] -- --warm-up-time 1
-//! --measurement-time 3 [filter]`.
+//! --measurement-time 3 [filter]` (`KRPA_BENCH_ONLY=stencil` and the like skip the set-up
+//! of the other families).
 //!
 //! With `KRPA_BENCH_CPU=1` the measurement is the CPU time of the process (user and system,
 //! summed over its threads, `CLOCK_PROCESS_CPUTIME_ID`) instead of wall time, and only
@@ -36,7 +39,7 @@ use criterion::{BenchmarkGroup, Criterion, Throughput};
 use ffi_ref::osd_bench::Prepared;
 use ffi_ref::{Boundary, MeshSoup, OsdOptions};
 use krpa_scheme::{Options, SchemeKind};
-use krpa_subdiv::{PrimvarRefiner, Refiner, StencilTable, TopologyDescriptor};
+use krpa_subdiv::{PrimvarRefiner, Refiner, StencilPrecision, StencilTable, TopologyDescriptor};
 use krpa_testkit::bench::CpuTime;
 use std::hint::black_box;
 
@@ -94,10 +97,19 @@ fn cpu_mode() -> bool {
 }
 
 /// Runs `f` single-threaded (`krpa`) and, with the rayon feature, on two threads (`krpa_2t`).
-fn krpa_functions<M: Measurement>(g: &mut BenchmarkGroup<'_, M>, mut f: impl FnMut() + Send) {
+fn krpa_functions<M: Measurement>(g: &mut BenchmarkGroup<'_, M>, f: impl FnMut() + Send) {
+    krpa_functions_named(g, "krpa", f);
+}
+
+/// [`krpa_functions`] under the names `name` and `name_2t`.
+fn krpa_functions_named<M: Measurement>(
+    g: &mut BenchmarkGroup<'_, M>,
+    name: &str,
+    mut f: impl FnMut() + Send,
+) {
     #[cfg(feature = "rayon")]
     {
-        for (name, threads) in [("krpa", 1), ("krpa_2t", 2)] {
+        for threads in [1, 2] {
             if threads > 1 && cpu_mode() {
                 continue;
             }
@@ -105,11 +117,16 @@ fn krpa_functions<M: Measurement>(g: &mut BenchmarkGroup<'_, M>, mut f: impl FnM
                 .num_threads(threads)
                 .build()
                 .expect("thread pool");
-            g.bench_function(name, |b| b.iter(|| pool.install(&mut f)));
+            let id = if threads > 1 {
+                format!("{name}_2t")
+            } else {
+                name.to_string()
+            };
+            g.bench_function(id, |b| b.iter(|| pool.install(&mut f)));
         }
     }
     #[cfg(not(feature = "rayon"))]
-    g.bench_function("krpa", |b| b.iter(&mut f));
+    g.bench_function(name, |b| b.iter(&mut f));
 }
 
 fn refine_group<M: Measurement>(
@@ -228,11 +245,27 @@ fn stencils<M: Measurement>(c: &mut Criterion<M>) {
                 assert!((a[k] - b[k]).abs() <= 1e-9 * (1.0 + b[k].abs()));
             }
         }
+        let compact = ours.to_compact(StencilPrecision::F64).expect("compact");
+        let compact32 = ours.to_compact(StencilPrecision::F32).expect("compact f32");
+        let mut out3 = vec![[0.0f64; 3]; ours.len()];
+        compact.apply(base, &mut out3).expect("apply");
+        assert!(out3 == out, "{name}: compact f64 differs from the table");
         let mut g = c.benchmark_group(format!("stencil_apply/{name}/L{level}"));
         g.throughput(Throughput::Elements(n));
         krpa_functions(&mut g, || {
             ours.apply(base, &mut out).expect("apply");
             black_box(&out);
+        });
+        krpa_functions_named(&mut g, "krpa_compact", || {
+            compact.apply(base, &mut out3).expect("apply");
+            black_box(&out3);
+        });
+        krpa_functions_named(&mut g, "krpa_f32", || {
+            compact32.apply(base, &mut out3).expect("apply");
+            black_box(&out3);
+        });
+        krpa_functions_named(&mut g, "krpa_f32_vec", || {
+            black_box(compact32.apply_to_vec(base).expect("apply"));
         });
         g.bench_function("opensubdiv", |b| {
             b.iter(|| {
@@ -304,11 +337,24 @@ fn hostile<M: Measurement>(c: &mut Criterion<M>) {
     }
 }
 
+/// A family of groups: its name and the function that sets it up and runs it.
+type Family<M> = (&'static str, fn(&mut Criterion<M>));
+
 fn run<M: Measurement>(mut c: Criterion<M>) {
-    hostile(&mut c);
-    catmark(&mut c);
-    loop_torus(&mut c);
-    stencils(&mut c);
+    // `KRPA_BENCH_ONLY=stencil` (a substring of the family names `hostile`, `catmark`,
+    // `loop`, `stencil`) skips the other families' set-up too, not only their timing.
+    let only = std::env::var("KRPA_BENCH_ONLY").unwrap_or_default();
+    let families: [Family<M>; 4] = [
+        ("hostile", hostile),
+        ("catmark", catmark),
+        ("loop", loop_torus),
+        ("stencil", stencils),
+    ];
+    for (name, family) in families {
+        if name.contains(only.as_str()) {
+            family(&mut c);
+        }
+    }
     c.final_summary();
 }
 
