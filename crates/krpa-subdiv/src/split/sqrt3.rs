@@ -262,11 +262,33 @@ fn faces(p: &Level, trisect: bool) -> Result<(usize, Vec<u32>, ChildTags), Subdi
     Ok((count, fv, tags))
 }
 
+/// Writes the ring `ring(0) .. ring(n - 1)` of a child vertex (its faces, each with the
+/// vertex's corner in it) into the fronts of `faces`, `locals` and `edges` (the corner's
+/// leaving edge from the child's `face_edges`), started at its lowest face: the ring of a
+/// base level, without a rotation pass.
+#[inline]
+fn put_ring(
+    ring: impl Fn(usize) -> (u32, u16),
+    n: usize,
+    face_edges: &[u32],
+    (faces, locals, edges): (&mut [u32], &mut [u16], &mut [u32]),
+) {
+    let lowest = (0..n).min_by_key(|&i| ring(i).0).unwrap_or(0);
+    let mut i = lowest;
+    for k in 0..n {
+        let (f, l) = ring(i);
+        faces[k] = f;
+        locals[k] = l;
+        edges[k] = face_edges[3 * f as usize + l as usize]; // not a weight: triangle corners
+        i = if i + 1 == n { 0 } else { i + 1 };
+    }
+}
+
 /// Whether the child of `p` is made by [`closed_child`]: every edge in two faces of
 /// opposite directions joining two different faces, no two edges joining the same two faces
 /// (which would make their flipped edges one), every vertex used and manifold, no sharpness
 /// and no holes. Linear in the size of `p`.
-fn closed_and_untagged(p: &Level) -> bool {
+pub(crate) fn closed_and_untagged(p: &Level) -> bool {
     let manifold = p.edge_tags.iter().all(|&t| t == 0)
         && p.vert_tags.iter().all(|&t| t == 0)
         && p.edge_face_offsets.windows(2).all(|w| w[1] - w[0] == 2) // not a weight: two faces per edge
@@ -367,11 +389,10 @@ pub(crate) fn closed_child(p: &Level, fv: &[u32], nv: usize) -> Option<Level> {
         spoke[c1] = x;
     }
     drop(spoke);
-    // The child face of parent edge `e` that holds its end `v`.
-    let at_end = |e: usize, v: u32| {
-        let (c0, _) = first_corner(e);
-        2 * e + usize::from(p.face_verts[c0] != v)
-    };
+    // Per parent edge: its start in its first face, so that the child face of edge `e`
+    // holding its end `v` is `2 e` at the start and `2 e + 1` at the end.
+    let starts: Vec<u32> = (0..ne).map(|e| p.face_verts[first_corner(e).0]).collect();
+    let at_end = |e: usize, v: u32| (2 * e + usize::from(starts[e] != v)) as u32;
     // Vertex relations: parent vertices keep their valence, face points have six.
     let mut voff = Vec::with_capacity(nv + 1);
     voff.push(0u32);
@@ -388,59 +409,34 @@ pub(crate) fn closed_child(p: &Level, fv: &[u32], nv: usize) -> Option<Level> {
     let mut vfaces = vec![0u32; total];
     let mut vlocal = vec![0u16; total];
     let mut vedges = vec![0u32; total];
-    // Writes a ring (faces with the vertex's corner in each), rotated to its lowest face.
-    let put = |start: usize,
-               ring: &mut dyn Iterator<Item = (u32, u16)>,
-               vfaces: &mut [u32],
-               vlocal: &mut [u16],
-               vedges: &mut [u32],
-               n: usize| {
-        let (fs, ls, es) = (
-            &mut vfaces[start..start + n],
-            &mut vlocal[start..start + n],
-            &mut vedges[start..start + n],
-        );
-        for (i, (f, l)) in ring.enumerate() {
-            fs[i] = f;
-            ls[i] = l;
-            es[i] = face_edges[3 * f as usize + l as usize];
-        }
-        let lowest = (0..n).min_by_key(|&i| fs[i]).unwrap_or(0);
-        fs.rotate_left(lowest);
-        ls.rotate_left(lowest);
-        es.rotate_left(lowest);
-    };
     for v in 0..pv {
         let edges = p.vertex_edges(v);
-        let mut ring = edges
-            .iter()
-            .map(|&e| (at_end(e as usize, v as u32) as u32, 0u16));
-        put(
-            voff[v] as usize,
-            &mut ring,
-            &mut vfaces,
-            &mut vlocal,
-            &mut vedges,
+        let s = voff[v] as usize;
+        put_ring(
+            |i| (at_end(edges[i] as usize, v as u32), 0),
             edges.len(),
+            &face_edges,
+            (&mut vfaces[s..], &mut vlocal[s..], &mut vedges[s..]),
         );
     }
     for f in 0..nf {
         let vs = &p.face_verts[3 * f..3 * f + 3];
         let es = &p.face_edges[3 * f..3 * f + 3];
-        let mut ring = (0..3).flat_map(|i| {
-            let e = es[i] as usize;
-            [
-                (at_end(e, vs[i]) as u32, 2u16),
-                (at_end(e, vs[(i + 1) % 3]) as u32, 1u16),
-            ]
+        let ring: [(u32, u16); 6] = core::array::from_fn(|i| {
+            let k = i / 2; // not a weight: two ring faces per edge of the face
+            let e = es[k] as usize;
+            if i % 2 == 0 {
+                (at_end(e, vs[k]), 2)
+            } else {
+                (at_end(e, vs[(k + 1) % 3]), 1)
+            }
         });
-        put(
-            voff[pv + f] as usize,
-            &mut ring,
-            &mut vfaces,
-            &mut vlocal,
-            &mut vedges,
+        let s = voff[pv + f] as usize;
+        put_ring(
+            |i| ring[i],
             6, // not a weight: six faces around a face point
+            &face_edges,
+            (&mut vfaces[s..], &mut vlocal[s..], &mut vedges[s..]),
         );
     }
     let mut face_offsets = Vec::with_capacity(2 * ne + 1);

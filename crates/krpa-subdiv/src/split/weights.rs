@@ -62,11 +62,10 @@ impl WeightTable {
         self.parents.reserve(terms);
         self.weights.reserve(terms);
     }
+    #[inline]
     fn push(&mut self, terms: &[(u32, f64)]) {
-        for &(p, w) in terms {
-            self.parents.push(p);
-            self.weights.push(w);
-        }
+        self.parents.extend(terms.iter().map(|t| t.0));
+        self.weights.extend(terms.iter().map(|t| t.1));
         self.offsets.push(self.parents.len() as u32);
     }
     /// Number of child vertices.
@@ -240,6 +239,82 @@ impl Rows {
         }
         t
     }
+}
+
+/// A rule of krpa-scheme evaluated once per valence: `get(n)` is `rule(n)` bit for bit,
+/// computed the first time valence `n` is met (the engine's mask cache of issue 13; the
+/// weights themselves stay in krpa-scheme). The table grows to the largest valence asked
+/// for, which is at most the parent's edge count.
+pub(crate) struct PerValence<T, F> {
+    rule: F,
+    table: Vec<Option<T>>,
+}
+
+impl<T: Copy, F: Fn(usize) -> T> PerValence<T, F> {
+    /// An empty cache of `rule`.
+    pub(crate) fn new(rule: F) -> Self {
+        Self {
+            rule,
+            table: Vec::new(),
+        }
+    }
+    /// `rule(n)`, from the cache after the first call for `n`.
+    #[inline]
+    pub(crate) fn get(&mut self, n: usize) -> T {
+        if let Some(Some(w)) = self.table.get(n) {
+            return *w;
+        }
+        if self.table.len() <= n {
+            self.table.resize(n + 1, None);
+        }
+        let w = (self.rule)(n);
+        self.table[n] = Some(w);
+        w
+    }
+}
+
+/// The corners of a closed, untagged, manifold triangle level across each other: `twin[c]`
+/// is the corner of the other face of corner `c`'s edge (the edge from corner `c` to the
+/// next one), where that edge runs the other way; `None` unless the level is one that
+/// [`closed_and_untagged`](super::sqrt3::closed_and_untagged) accepts, with three distinct
+/// vertices in every triangle and every edge's two faces oppositely oriented. On such a
+/// level the generic walks of the butterfly and interpolating sqrt(3) rows (the face across
+/// an edge, the vertex of a face off an edge) are a lookup in `twin` and a corner step,
+/// which the fast rows of [`butterfly`] and [`interpolating_sqrt3`] use. Linear in the
+/// level's size.
+fn closed_twins(p: &Level) -> Option<Vec<u32>> {
+    if !super::sqrt3::closed_and_untagged(p)
+        || p.face_verts
+            .chunks_exact(3) // not a weight: triangles
+            .any(|t| t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+    {
+        return None;
+    }
+    let fv = &p.face_verts;
+    let mut twin = vec![0u32; fv.len()];
+    for e in 0..p.num_edges() {
+        let k = p.edge_face_offsets[e] as usize;
+        let ca = 3 * p.edge_faces[k] as usize + p.edge_face_local[k] as usize;
+        let cb = 3 * p.edge_faces[k + 1] as usize + p.edge_face_local[k + 1] as usize;
+        if fv[ca] != fv[tri_next(cb)] || fv[cb] != fv[tri_next(ca)] {
+            return None;
+        }
+        twin[ca] = cb as u32;
+        twin[cb] = ca as u32;
+    }
+    Some(twin)
+}
+
+/// The corner after corner `c` of its triangle (corners `3 f .. 3 f + 3`).
+#[inline]
+fn tri_next(c: usize) -> usize {
+    if c % 3 == 2 { c - 2 } else { c + 1 } // not a weight: corner arithmetic
+}
+
+/// The corner before corner `c` of its triangle.
+#[inline]
+fn tri_prev(c: usize) -> usize {
+    if c % 3 == 0 { c + 2 } else { c - 1 } // not a weight: corner arithmetic
 }
 
 /// Every parent vertex kept at its child vertex (the interpolating schemes).
@@ -460,12 +535,22 @@ fn butterfly_smooth(
 /// [`butterfly_smooth`] with the crease vertices and sharp edges in the roles of boundary
 /// vertices and edges, a semi-sharp edge that becomes smooth by the blend of both.
 pub(crate) fn butterfly(p: &Level, r: &Refinement, crease: &Crease) -> WeightTable {
+    butterfly_rows(p, r, crease, true)
+}
+
+/// [`butterfly`], through [`butterfly_closed`] on a closed, untagged level when `fast`
+/// (the unit tests compare both paths).
+fn butterfly_rows(p: &Level, r: &Refinement, crease: &Crease, fast: bool) -> WeightTable {
     // One term per kept vertex, the eight of the regular stencil per edge point.
     let (nv, ne) = (p.num_vertices(), p.num_edges());
     let mut rows = Rows::with_capacity(nv + ne, nv.saturating_add(ne.saturating_mul(8))); // not a weight: a capacity
     keep_vertices(p, r, &mut rows);
     let (mut terms, mut on_chain) = (Vec::new(), Vec::new());
     let (mut weights, mut around) = (Vec::new(), Vec::new());
+    if let Some(twin) = closed_twins(p).filter(|_| fast) {
+        butterfly_closed(p, r, &twin, &mut rows, &mut terms, &mut weights);
+        return rows.finish();
+    }
     for e in 0..p.num_edges() {
         terms.clear();
         let (f0, c0, other) = edge_corners(p, e);
@@ -487,6 +572,56 @@ pub(crate) fn butterfly(p: &Level, r: &Refinement, crease: &Crease) -> WeightTab
         rows.push(r.edge_child_vertex(e), &terms);
     }
     rows.finish()
+}
+
+/// The butterfly's edge points on a closed, untagged level (`twin` from [`closed_twins`]),
+/// equal term for term to the rows of [`butterfly`]'s generic path (no edge is sharp, so
+/// every row is [`butterfly_smooth`]'s): the eight-point stencil where both ends are
+/// regular, in the same order (the ends, then per face of the edge, first face first, the
+/// vertex off the edge and the wings across the face's other two edges in the face's
+/// order), read from the corners; [`butterfly_smooth`] itself at an extraordinary end.
+fn butterfly_closed(
+    p: &Level,
+    r: &Refinement,
+    twin: &[u32],
+    rows: &mut Rows,
+    terms: &mut Vec<(u32, f64)>,
+    weights: &mut Vec<f64>,
+) {
+    let [half, opposite, wing] = Butterfly::REGULAR;
+    let fv = &p.face_verts;
+    // not a weight: the regular valence
+    let regular = |v: u32| range(&p.vert_edge_offsets, v as usize).len() == 6;
+    for e in 0..p.num_edges() {
+        let k = p.edge_face_offsets[e] as usize;
+        let ca = 3 * p.edge_faces[k] as usize + p.edge_face_local[k] as usize;
+        let c0 = ca.min(twin[ca] as usize);
+        let c1 = ca.max(twin[ca] as usize);
+        let (a, b) = (fv[c0], fv[tri_next(c0)]);
+        let child = r.edge_child_vertex(e);
+        if regular(a) && regular(b) {
+            let mut row = [(0u32, 0.0f64); 8]; // not a weight: the stencil's size
+            row[0] = (a, half);
+            row[1] = (b, half);
+            let mut i = 2; // not a weight: after the two ends
+            for c in [c0, c1] {
+                row[i] = (fv[tri_prev(c)], opposite);
+                i += 1;
+                let first = c - c % 3; // not a weight: the face's first corner
+                for w in first..first + 3 {
+                    if w != c {
+                        row[i] = (fv[tri_prev(twin[w] as usize)], wing);
+                        i += 1;
+                    }
+                }
+            }
+            rows.push(child, &row);
+        } else {
+            terms.clear();
+            butterfly_smooth(p, e, (c0 / 3, c1 / 3), (a, b), terms, weights);
+            rows.push(child, terms);
+        }
+    }
 }
 
 /// The neighbours of `v` in the order of its edges (counter-clockwise; on the boundary
@@ -653,6 +788,7 @@ pub(crate) fn kobbelt(p: &Level, r: &Refinement, crease: &Crease) -> WeightTable
 /// and, on a crease (two of `sharpness`, the sharpness of `v`'s edges in order, positive),
 /// fixed in odd steps and the ternary rule [`Sqrt3::BOUNDARY_VERTEX`] on the two crease
 /// neighbours in trisecting steps.
+#[allow(clippy::too_many_arguments)]
 fn sqrt3_vertex(
     p: &Level,
     v: usize,
@@ -660,13 +796,14 @@ fn sqrt3_vertex(
     sharpness: &[f32],
     trisect: bool,
     f: f64,
+    smooth: &mut PerValence<(f64, f64), fn(usize) -> (f64, f64)>,
     terms: &mut Vec<(u32, f64)>,
 ) {
     let vv = v as u32;
     let edges = p.vertex_edges(v);
     match rule {
         Rule::Smooth | Rule::Dart => {
-            let (own, each) = Sqrt3::vertex_weights(edges.len());
+            let (own, each) = smooth.get(edges.len());
             terms.push((vv, own * f));
             for &e in edges {
                 terms.push((other_end(p, e, vv), each * f));
@@ -725,6 +862,7 @@ pub(crate) fn sqrt3(p: &Level, trisect: bool) -> WeightTable {
     t.reserve(nv + nf, nv + p.vert_edges.len() + p.face_verts.len());
     let mut terms: Vec<(u32, f64)> = Vec::new();
     let (mut before, mut after) = (Vec::new(), Vec::new());
+    let mut smooth: PerValence<_, fn(usize) -> (f64, f64)> = PerValence::new(Sqrt3::vertex_weights);
     for v in 0..p.num_vertices() {
         terms.clear();
         let vv = v as u32;
@@ -734,9 +872,15 @@ pub(crate) fn sqrt3(p: &Level, trisect: bool) -> WeightTable {
             continue;
         }
         if p.vert_rules[v] == Rule::Smooth {
-            // No sharp edge and no vertex sharpness: smooth before and after the decay.
-            sqrt3_vertex(p, v, Rule::Smooth, &[], trisect, 1.0, &mut terms); // not a weight: one rule
-            t.push(&terms);
+            // No sharp edge and no vertex sharpness: smooth before and after the decay, the
+            // row written in place (the terms of `sqrt3_vertex` at factor 1).
+            let edges = p.vertex_edges(v);
+            let (own, each) = smooth.get(edges.len());
+            t.parents.push(vv);
+            t.weights.push(own);
+            t.parents.extend(edges.iter().map(|&e| other_end(p, e, vv)));
+            t.weights.extend(edges.iter().map(|_| each));
+            t.offsets.push(t.parents.len() as u32);
             continue;
         }
         before.clear();
@@ -752,12 +896,23 @@ pub(crate) fn sqrt3(p: &Level, trisect: bool) -> WeightTable {
         let rule = crease.vertex_rule(vs, count(&before));
         let rule_after = crease.vertex_rule(vs_after, count(&after));
         if rule == rule_after {
-            sqrt3_vertex(p, v, rule, &before, trisect, 1.0, &mut terms); // not a weight: one rule
+            // not a weight: one rule
+            sqrt3_vertex(p, v, rule, &before, trisect, 1.0, &mut smooth, &mut terms);
         } else {
             let w = f64::from(crease.fractional_weight(vs, vs_after, &before, &after));
-            sqrt3_vertex(p, v, rule, &before, trisect, w, &mut terms);
+            sqrt3_vertex(p, v, rule, &before, trisect, w, &mut smooth, &mut terms);
             // not a weight: the blend's complement
-            sqrt3_vertex(p, v, rule_after, &after, trisect, 1.0 - w, &mut terms);
+            let rest = 1.0 - w;
+            sqrt3_vertex(
+                p,
+                v,
+                rule_after,
+                &after,
+                trisect,
+                rest,
+                &mut smooth,
+                &mut terms,
+            );
         }
         t.push(&terms);
     }
@@ -912,6 +1067,12 @@ impl Walk<'_> {
 /// [`InterpolatingSqrt3::END_EXTRAPOLATION`] beyond a chain's end), and its faces no point;
 /// every other face by [`interior_face`].
 pub(crate) fn interpolating_sqrt3(p: &Level, trisect: bool) -> WeightTable {
+    interpolating_sqrt3_rows(p, trisect, true)
+}
+
+/// [`interpolating_sqrt3`], through [`interior_face_closed`] on a closed, untagged level
+/// when `fast` (the unit tests compare both paths).
+fn interpolating_sqrt3_rows(p: &Level, trisect: bool, fast: bool) -> WeightTable {
     use super::sqrt3::is_crease;
     let mut t = WeightTable {
         offsets: vec![0],
@@ -922,6 +1083,15 @@ pub(crate) fn interpolating_sqrt3(p: &Level, trisect: bool) -> WeightTable {
     }
     let walk = Walk { p };
     let (mut terms, mut ring_w) = (Vec::new(), Vec::new());
+    if let Some(twin) = closed_twins(p).filter(|_| fast) {
+        t.reserve(p.num_faces(), 9 * p.num_faces()); // not a weight: the regular row's size
+        for f in 0..p.num_faces() {
+            terms.clear();
+            interior_face_closed(p, &walk, &twin, f, &mut terms, &mut ring_w);
+            t.push(&terms);
+        }
+        return t;
+    }
     let [e0, e1, e2, e3] = InterpolatingSqrt3::BOUNDARY_EDGE;
     let [x0, x1] = InterpolatingSqrt3::END_EXTRAPOLATION;
     // The point beyond u on the crease chain of edge (u, w), times `f`.
@@ -1075,6 +1245,38 @@ fn interior_face(
     for &v in corners {
         if !ordinary(p, v) {
             corner_terms(p, f, v, share, terms, ring_w);
+        }
+    }
+}
+
+/// [`interior_face`] on a closed, untagged level (`twin` from [`closed_twins`]), term for
+/// term: with three regular corners the same walk read from the corners (the half-edge
+/// `u -> v` is corner `3 f + i - 1`, its opposite `twin` of it, the turn to the previous
+/// half-edge a corner step), else [`interior_face`] itself.
+fn interior_face_closed(
+    p: &Level,
+    walk: &Walk<'_>,
+    twin: &[u32],
+    f: usize,
+    terms: &mut Vec<(u32, f64)>,
+    ring_w: &mut Vec<f64>,
+) {
+    let fv = &p.face_verts;
+    let first = 3 * f; // not a weight: the first corner of a triangle
+    // not a weight: the regular valence (a closed level has no boundary or crease)
+    let regular = |v: u32| range(&p.vert_edge_offsets, v as usize).len() == 6;
+    if !fv[first..first + 3].iter().all(|&v| regular(v)) {
+        interior_face(p, walk, f, terms, ring_w);
+        return;
+    }
+    let [wc, wa, wb] = InterpolatingSqrt3::REGULAR;
+    for c in first..first + 3 {
+        terms.push((fv[c], wc));
+        let mut h = twin[tri_prev(c)] as usize;
+        terms.push((fv[tri_prev(h)], wa));
+        for _ in 0..2 {
+            h = twin[tri_prev(h)] as usize;
+            terms.push((fv[tri_prev(h)], wb));
         }
     }
 }
@@ -1267,4 +1469,111 @@ fn dual_creased(p: &Level, scheme: krpa_scheme::SchemeKind) -> WeightTable {
         t.aux.base = 0;
     }
     t
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::TopologyDescriptor;
+    use krpa_scheme::SchemeKind;
+    use krpa_testkit::shapes;
+    use proptest::prelude::*;
+
+    /// `soup`'s triangles with the vertices renumbered by the swaps `vperm` and each face's
+    /// corners rotated by `rot` (indices taken modulo).
+    fn relabelled(soup: &krpa_testkit::MeshSoup, vperm: &[usize], rot: &[usize]) -> Vec<u32> {
+        let nv = soup.num_vertices();
+        let mut vmap: Vec<u32> = (0..nv as u32).collect();
+        for (i, &k) in vperm.iter().enumerate() {
+            vmap.swap(i % nv, k % nv);
+        }
+        let mut fv = Vec::with_capacity(soup.face_indices.len());
+        for (i, t) in soup.face_indices.chunks_exact(3).enumerate() {
+            let r = rot.get(i).copied().unwrap_or(0) % 3;
+            fv.extend((0..3).map(|j| vmap[t[(j + r) % 3] as usize]));
+        }
+        fv
+    }
+
+    /// Refines `levels` steps of `scheme` and checks at each parent level that the fast
+    /// rows of a closed level equal the generic rows exactly; returns how many parents took
+    /// the fast path.
+    fn check(scheme: SchemeKind, nv: usize, fv: &[u32], levels: usize) -> usize {
+        let sizes = vec![3u32; fv.len() / 3];
+        let d = TopologyDescriptor::new(nv, &sizes, fv);
+        let mut r = crate::Refiner::new(scheme, Options::default(), &d).unwrap();
+        r.refine_uniform(levels).unwrap();
+        let crease = Crease::new(Options::default());
+        let mut fast = 0;
+        for l in 0..levels {
+            let (p, step) = (r.level(l), r.refinement(l));
+            fast += usize::from(closed_twins(p).is_some());
+            let (a, b) = match scheme {
+                SchemeKind::Butterfly => (
+                    butterfly_rows(p, step, &crease, true),
+                    butterfly_rows(p, step, &crease, false),
+                ),
+                _ => (
+                    interpolating_sqrt3_rows(p, step.trisects(), true),
+                    interpolating_sqrt3_rows(p, step.trisects(), false),
+                ),
+            };
+            assert_eq!(a, b, "{scheme:?} level {l}");
+        }
+        fast
+    }
+
+    /// The shapes: valences 3, 4 and 5 at level 0 (the generic fallback of extraordinary
+    /// ends and corners), mixed with 6 from level 1, and the all-regular torus.
+    #[test]
+    fn closed_rows_equal_the_generic_rows_on_the_shapes() {
+        for scheme in [SchemeKind::Butterfly, SchemeKind::InterpolatingSqrt3] {
+            for s in [
+                shapes::tetrahedron(),
+                shapes::octahedron(),
+                shapes::icosahedron(),
+                shapes::tri_torus(5, 4),
+            ] {
+                assert_eq!(check(scheme, s.num_vertices(), &s.face_indices, 3), 3);
+            }
+        }
+    }
+
+    /// An open level or a creased one takes the generic path.
+    #[test]
+    fn open_and_creased_levels_have_no_twins() {
+        let grid = shapes::tri_grid(2, 2);
+        let d = TopologyDescriptor::new(grid.num_vertices(), &grid.face_sizes, &grid.face_indices);
+        let r = crate::Refiner::new(SchemeKind::Butterfly, Options::default(), &d).unwrap();
+        assert!(closed_twins(r.level(0)).is_none());
+        let t = shapes::tetrahedron();
+        let d = TopologyDescriptor::new(4, &t.face_sizes, &t.face_indices)
+            .with_creases(&[[0, 1]], &[0.5]);
+        let r = crate::Refiner::new(SchemeKind::Butterfly, Options::default(), &d).unwrap();
+        assert!(closed_twins(r.level(0)).is_none());
+        let d = TopologyDescriptor::new(4, &t.face_sizes, &t.face_indices);
+        let r = crate::Refiner::new(SchemeKind::Butterfly, Options::default(), &d).unwrap();
+        assert!(closed_twins(r.level(0)).is_some());
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(64))]
+        #[test]
+        fn closed_rows_equal_the_generic_rows_relabelled(
+            shape in 0usize..4,
+            interp in any::<bool>(),
+            vperm in proptest::collection::vec(0usize..1000, 0..40),
+            rot in proptest::collection::vec(0usize..3, 0..60),
+        ) {
+            let s = match shape {
+                0 => shapes::tetrahedron(),
+                1 => shapes::octahedron(),
+                2 => shapes::icosahedron(),
+                _ => shapes::tri_torus(4, 3),
+            };
+            let scheme = if interp { SchemeKind::InterpolatingSqrt3 } else { SchemeKind::Butterfly };
+            let fv = relabelled(&s, &vperm, &rot);
+            prop_assert_eq!(check(scheme, s.num_vertices(), &fv, 2), 2);
+        }
+    }
 }
