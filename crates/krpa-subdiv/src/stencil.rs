@@ -529,16 +529,31 @@ impl StencilTable {
         crate::primvar::check_finite(0, base)?;
         let (all_offsets, indices, weights) =
             (&self.offsets[..], &self.indices[..], &self.weights[..]);
+        // The plain loop (the kernels' term order, [`kernel::row_sum`]): the fixed-length
+        // dispatch of `kernel::row_value` measured slower here than this loop (issue 16's
+        // stencil run), so the CSR table keeps it.
         crate::par::for_chunks(out, |start, chunk| {
-            let Some(first) = chunk.first() else {
-                return;
-            };
-            let mut zero = first.clone();
-            zero.clear();
             let offsets = &all_offsets[start..start + chunk.len() + 1];
             for (o, se) in chunk.iter_mut().zip(offsets.windows(2)) {
                 let (s, e) = (se[0] as usize, se[1] as usize);
-                *o = kernel::row_value(base, &indices[s..e], &weights[s..e], &zero);
+                let (idx, w) = (&indices[s..e], &weights[s..e]);
+                // Two sums in locals (registers for small primvars) taking alternate terms,
+                // so that consecutive additions need not wait for each other; one store.
+                let mut even = o.clone();
+                even.clear();
+                let mut odd = even.clone();
+                let (ki, wi) = (idx.chunks_exact(2), w.chunks_exact(2));
+                let (kr, wr) = (ki.remainder(), wi.remainder());
+                for (k, x) in ki.zip(wi) {
+                    even.add_weighted(&base[k[0] as usize], x[0]);
+                    odd.add_weighted(&base[k[1] as usize], x[1]);
+                }
+                if let (Some(&k), Some(&x)) = (kr.first(), wr.first()) {
+                    even.add_weighted(&base[k as usize], x);
+                }
+                // not a weight: the two partial sums are added with unit factor
+                even.add_weighted(&odd, 1.0);
+                *o = even;
             }
         });
         Ok(())
