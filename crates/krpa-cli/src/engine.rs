@@ -499,13 +499,25 @@ pub fn subdivide(
             pr.limit_normals(last, &pos, &mut lim, &mut normals)
                 .map_err(|e| subdiv_error(name, e))?;
         } else {
-            pr.limit(last, &pos, &mut lim, None)
+            // A vertex without a limit rule (a dual scheme's boundary, a sqrt(3) dart)
+            // keeps its refined position, with a warning.
+            lim.clone_from(&pos);
+            let defined = pr
+                .limit_where_defined(last, &pos, &mut lim, None)
                 .map_err(|e| subdiv_error(name, e))?;
+            if let Some(first) = defined.iter().position(|&d| !d) {
+                let missing = defined.iter().filter(|&&d| !d).count();
+                crate::warn(format!(
+                    "{name}: {missing} of {} vertices have no limit rule in the {} scheme (the first: vertex {first}) and keep their refined positions",
+                    defined.len(),
+                    job.scheme.name()
+                ));
+            }
         }
         pos = lim;
         if !colors.is_empty() {
-            let mut lim = vec![[0.0; 4]; colors.len()];
-            pr.limit(last, &colors, &mut lim, None)
+            let mut lim = colors.clone();
+            pr.limit_where_defined(last, &colors, &mut lim, None)
                 .map_err(|e| subdiv_error(name, e))?;
             colors = lim;
         }

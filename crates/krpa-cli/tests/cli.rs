@@ -1,7 +1,7 @@
 //! Runs the `krpa` binary: help, usage errors, info and convert on the test meshes, every
 //! bad-input class of krpa-mesh, render (also after subdivision), subdivide (equal to
 //! krpa-subdiv on OpenSubdiv's shapes, stats, tags, memory guard, the own-split schemes equal
-//! to the library, what is not built yet),
+//! to the library; `--limit` of the newer schemes in tests/limit_cmd.rs),
 //! and the gallery.
 
 use std::path::{Path, PathBuf};
@@ -361,27 +361,6 @@ fn every_bad_input_class_exits_3_with_one_line() {
     assert!(left.is_empty(), "temporary files left: {left:?}");
 }
 
-#[test]
-fn what_is_not_built_yet_exits_4_after_checking_input() {
-    let dir = tempfile::tempdir().expect("tempdir");
-    let out = dir.path().join("o.obj");
-    // Doo-Sabin has no limit positions yet.
-    let o = krpa(&[
-        "subdivide",
-        "--scheme",
-        "doo-sabin",
-        "--levels",
-        "1",
-        "--limit",
-        &data("osd-shapes/loop_cube.obj"),
-        "-o",
-        out.to_str().expect("path"),
-    ]);
-    assert_eq!(code(&o), 4, "{}", stderr(&o));
-    assert!(stderr(&o).contains("limit positions of the doo-sabin scheme are not built yet"));
-    assert!(!out.exists());
-}
-
 /// kobbelt, sqrt3, doo-sabin, butterfly and mid-edge through the binary on two threads: the
 /// written OBJ equals krpa-subdiv's engine (`Refiner` and `PrimvarRefiner`) on the same input
 /// (order included; the engine's points equal the schemes' own functions in krpa-subdiv's
@@ -518,8 +497,8 @@ fn own_split_schemes_equal_the_library() {
     }
     assert_eq!(read(&out), read(&limit));
     // sqrt3 --limit on a closed mesh: the library's limit of the last level (Kobbelt's
-    // mask, as the own function's); on an open one at an even level the engine's limit, at
-    // an odd level bad input naming a vertex without a rule.
+    // mask, as the own function's); on an open one the engine's limit (at odd levels
+    // tests/limit_cmd.rs).
     let o = krpa(&[
         "subdivide",
         "--scheme",
@@ -562,23 +541,6 @@ fn own_split_schemes_equal_the_library() {
     let mut want = vec![[0.0; 3]; all[2].len()];
     pr.limit(2, &all[2], &mut want, None).expect("limits");
     compare_points(&read(&limit).0, &want, 1e-12, None).expect("open limit points");
-    let o = krpa(&[
-        "subdivide",
-        "--scheme",
-        "sqrt3",
-        "--levels",
-        "1",
-        "--limit",
-        &grid_tris,
-        "-o",
-        limit.to_str().expect("path"),
-    ]);
-    assert_bad_input(&o, "sqrt3 limit of an open mesh at an odd level");
-    assert!(
-        stderr(&o).contains("no limit position at vertex"),
-        "{}",
-        stderr(&o)
-    );
     // A quad mesh is bad input for the triangle schemes, a mesh with triangles for kobbelt.
     for (scheme, shape) in [
         ("sqrt3", "catmark_cube"),

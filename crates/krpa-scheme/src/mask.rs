@@ -365,21 +365,22 @@ impl SchemeKind {
         )
     }
     /// Whether krpa builds limit positions at the vertices of a level (krpa-subdiv's
-    /// `PrimvarRefiner::limit`, `StencilTable::limit`): every primal scheme, from its limit
-    /// masks (OpenSubdiv's three; sqrt(3) by Kobbelt's rule in the interior and the ternary
-    /// cubic B-spline's on the boundary; the interpolating schemes, whose points are on the
-    /// limit). The dual schemes, Doo-Sabin and mid-edge, have no vertex limits: a vertex
-    /// has a child in each of its faces. Their limit points belong to the faces
+    /// `PrimvarRefiner::limit`, `StencilTable::limit`): every scheme, from its limit masks
+    /// (OpenSubdiv's three; sqrt(3) by Kobbelt's rule in the interior, pulled back through
+    /// the step at odd levels next to a boundary, and the ternary cubic B-spline's on the
+    /// boundary; the interpolating schemes, whose points are on the limit; the dual schemes,
+    /// Doo-Sabin and mid-edge, by the limit point of the face a vertex's children make one
+    /// level down). The dual schemes also have limit points at faces
     /// ([`limit_at_faces`](Self::limit_at_faces)). Some configurations have no rule (a
-    /// typed error naming the vertex).
+    /// typed error naming the vertex: e.g. a dual scheme's boundary vertices).
     ///
     /// ```
     /// use krpa_scheme::SchemeKind;
     /// assert!(SchemeKind::Sqrt3.has_limit());
-    /// assert!(!SchemeKind::DooSabin.has_limit());
+    /// assert!(SchemeKind::DooSabin.has_limit());
     /// ```
     pub fn has_limit(self) -> bool {
-        !self.limit_at_faces()
+        true
     }
     /// Whether the scheme's limit points belong to the faces of a level (krpa-subdiv's
     /// `PrimvarRefiner::face_limit`): the dual schemes, Doo-Sabin and mid-edge, where each

@@ -296,9 +296,10 @@ pub enum SubdivError {
         /// Why there is no rule.
         reason: &'static str,
     },
-    /// Limits asked of the wrong sites: the dual schemes (Doo-Sabin, mid-edge) have their
-    /// limit points at faces ([`PrimvarRefiner::face_limit`](crate::PrimvarRefiner::face_limit)),
-    /// the others at vertices ([`PrimvarRefiner::limit`](crate::PrimvarRefiner::limit)).
+    /// Limits asked of the wrong sites: face limits
+    /// ([`PrimvarRefiner::face_limit`](crate::PrimvarRefiner::face_limit)) exist for the dual
+    /// schemes (Doo-Sabin, mid-edge) only; every scheme has vertex limits
+    /// ([`PrimvarRefiner::limit`](crate::PrimvarRefiner::limit)).
     #[error("the {scheme} scheme's limit points are at its {sites}: use {api}")]
     LimitSites {
         /// The scheme.

@@ -68,6 +68,7 @@ mod interp_sqrt3;
 mod kobbelt;
 mod level;
 mod limit;
+mod limit_step;
 #[cfg(feature = "mesh")]
 mod mesh;
 mod par;

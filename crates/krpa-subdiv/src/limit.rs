@@ -24,11 +24,13 @@ pub(crate) struct NoRule {
     pub reason: &'static str,
 }
 
-/// Calls `f` for every limit site of `level` (its vertices, or its faces for the dual
-/// schemes: [`SchemeKind::limit_at_faces`]) with the site's limit terms, or why it has none.
+/// Calls `f` for every limit site of `level` (its vertices, or with `faces` its faces, for
+/// the dual schemes: [`SchemeKind::limit_at_faces`]) with the site's limit terms, or why it
+/// has none.
 pub(crate) fn for_each_limit(
     refiner: &crate::Refiner,
     level: usize,
+    faces: bool,
     tangents: bool,
     mut f: impl FnMut(usize, Result<&LimitTerms, NoRule>),
 ) {
@@ -45,7 +47,12 @@ pub(crate) fn for_each_limit(
         SchemeKind::Loop => limit_terms::<Loop>(options, l, all, tangents, |v, t| f(v, Ok(t))),
         // The step from an odd level trisects the boundary (`Refinement::trisects`).
         SchemeKind::Sqrt3 => sqrt3_terms(l, level % 2 == 1, tangents, f), // not a weight: parity
-        SchemeKind::DooSabin | SchemeKind::MidEdge => face_terms(refiner.scheme(), l, tangents, f),
+        SchemeKind::DooSabin | SchemeKind::MidEdge if faces => {
+            face_terms(refiner.scheme(), l, tangents, f)
+        }
+        SchemeKind::DooSabin | SchemeKind::MidEdge => {
+            dual_vertex_terms(refiner.scheme(), l, tangents, f)
+        }
         SchemeKind::Butterfly | SchemeKind::Kobbelt | SchemeKind::InterpolatingSqrt3 => {
             interpolating_terms(refiner.scheme(), l, tangents, f)
         }
@@ -102,6 +109,10 @@ fn sqrt3_terms(
     let (mut pm, mut t1, mut t2) = (Mask::new(), Mask::new(), Mask::new());
     let mut ring = Vec::new();
     let curve = CurveRule::TernaryCubicBSpline.limit_mask();
+    // The trisecting step, built when the first vertex needs it.
+    let mut step: Option<Option<crate::limit_step::Sqrt3Step>> = None;
+    let mut masks = [Mask::new(), Mask::new(), Mask::new()];
+    let mut child = Vec::new();
     for v in 0..l.num_vertices() {
         clear(&mut t);
         if l.vertex_edges(v).is_empty() {
@@ -195,13 +206,21 @@ fn sqrt3_terms(
                     .any(|&e| is_crease(l, e as usize))
             });
         if near_boundary {
-            f(
-                v,
-                Err(NoRule {
+            // Kobbelt's mask of the child, pulled back through the trisecting step.
+            if step.is_none() {
+                step = Some(crate::limit_step::Sqrt3Step::new(l));
+            }
+            let r = match step.as_ref().and_then(|s| s.as_ref()) {
+                Some(s) => s.terms(v, tangents, &mut ring, &mut masks, &mut child, &mut t),
+                None => Err(NoRule {
                     what: "position",
-                    reason: "an interior vertex of a face on the boundary or a crease before a trisecting step",
+                    reason: "an interior vertex of a face with two crease edges before a trisecting step",
                 }),
-            );
+            };
+            match r {
+                Ok(()) => f(v, Ok(&t)),
+                Err(e) => f(v, Err(e)),
+            }
             continue;
         }
         ring_of(l, v, &mut ring);
@@ -213,6 +232,45 @@ fn sqrt3_terms(
             ring_terms(v, &ring, &t2, &mut t.tan2);
         }
         f(v, Ok(&t));
+    }
+}
+
+/// The dual schemes at the vertices of a level: the limit of each vertex's face one level
+/// down (the face of its children), pulled back through the step
+/// ([`crate::limit_step::DualStep`]); interior vertices whose faces keep the smooth rule.
+fn dual_vertex_terms(
+    scheme: SchemeKind,
+    l: &Level,
+    tangents: bool,
+    mut f: impl FnMut(usize, Result<&LimitTerms, NoRule>),
+) {
+    let mut t = LimitTerms {
+        pos: Vec::new(),
+        tan1: Vec::new(),
+        tan2: Vec::new(),
+    };
+    let step = crate::limit_step::DualStep::new(l, scheme);
+    let mut scratch = [Vec::new(), Vec::new(), Vec::new()];
+    let (mut children, mut child) = (Vec::new(), Vec::new());
+    for v in 0..l.num_vertices() {
+        clear(&mut t);
+        if l.vertex_edges(v).is_empty() {
+            t.pos.push((v as u32, 1.0)); // not a weight: an unused vertex is its own limit
+            f(v, Ok(&t));
+            continue;
+        }
+        match step.terms(
+            l,
+            v,
+            tangents,
+            &mut scratch,
+            &mut children,
+            &mut child,
+            &mut t,
+        ) {
+            Ok(()) => f(v, Ok(&t)),
+            Err(e) => f(v, Err(e)),
+        }
     }
 }
 
@@ -458,32 +516,24 @@ fn apply<P: Primvar>(dst: &mut P, src: &[P], terms: &[(u32, f64)]) {
 pub(crate) fn no_rule_error(
     scheme: SchemeKind,
     level: usize,
+    faces: bool,
     index: usize,
     e: NoRule,
 ) -> SubdivError {
     SubdivError::NoLimitRule {
         scheme: scheme.name(),
         what: e.what,
-        site: if scheme.limit_at_faces() {
-            "face"
-        } else {
-            "vertex"
-        },
+        site: if faces { "face" } else { "vertex" },
         index,
         level,
         reason: e.reason,
     }
 }
 
-/// [`SubdivError::LimitSites`] unless the scheme's limit sites are faces (`faces`) or
-/// vertices (`!faces`).
+/// [`SubdivError::LimitSites`] for face limits (`faces`) of a scheme without them (the
+/// primal schemes); every scheme has vertex limits.
 pub(crate) fn check_sites(scheme: SchemeKind, faces: bool) -> Result<(), SubdivError> {
     match (scheme.limit_at_faces(), faces) {
-        (true, false) => Err(SubdivError::LimitSites {
-            scheme: scheme.name(),
-            sites: "faces",
-            api: "face_limit",
-        }),
         (false, true) => Err(SubdivError::LimitSites {
             scheme: scheme.name(),
             sites: "vertices",
@@ -505,8 +555,10 @@ impl PrimvarRefiner<'_> {
     /// * Catmull-Clark, Loop, bilinear: everywhere, krpa-scheme's limit and tangent masks
     ///   (OpenSubdiv's).
     /// * sqrt(3) (Kobbelt 2000): an interior vertex by [`Sqrt3::limit_mask`] and the first
-    ///   harmonic of its ring ([`Sqrt3::tangent_masks`]), unless the next step trisects a
-    ///   boundary edge of one of its faces (steps from odd levels do); a boundary vertex by
+    ///   harmonic of its ring ([`Sqrt3::tangent_masks`]); when the next step trisects a
+    ///   boundary or crease edge of one of its faces (steps from odd levels do), those masks
+    ///   of its child one level down pulled back through that step (the dominant left
+    ///   eigenvector of the two-step matrix; see `src/limit_step.rs`); a boundary vertex by
     ///   the ternary cubic B-spline's limit `(1, 4, 1) / 6` on its boundary neighbours
     ///   (positions only).
     /// * butterfly, Kobbelt, interpolating sqrt(3): every position is the point itself
@@ -514,8 +566,13 @@ impl PrimvarRefiner<'_> {
     ///   vertices whose neighbours are regular or on the boundary
     ///   ([`Butterfly::tangent_masks`]) and at regular interior Kobbelt vertices (the
     ///   four-point derivative [`Kobbelt::TANGENT`] along both grid lines).
-    /// * Doo-Sabin, mid-edge: none at vertices, [`SubdivError::LimitSites`]: see
-    ///   [`face_limit`](Self::face_limit).
+    /// * Doo-Sabin, mid-edge (dual schemes: a vertex has no child vertex): at each interior
+    ///   vertex the limit point of its *vertex face* one level down, the face its children
+    ///   make (Doo-Sabin: its corner points; mid-edge: its edge midpoints), i.e. that face's
+    ///   [`face_limit`](Self::face_limit) (the centroid of its corners, tangents their first
+    ///   harmonic) pulled back through the step. No rule at boundary vertices (they make no
+    ///   face) nor beside a crease, semi-sharp edge or sharp vertex. The faces' own limit
+    ///   points: [`face_limit`](Self::face_limit).
     ///
     /// Tangents are unnormalised; the normal is `tan1 x tan2` (for the harmonic masks the
     /// pair spans the tangent plane without a fixed scale).
@@ -523,8 +580,20 @@ impl PrimvarRefiner<'_> {
     /// # Errors
     /// [`SubdivError::NoSuchLevel`], or [`SubdivError::BufferLength`] when a buffer does
     /// not have one value per vertex of `level`, [`SubdivError::NonFinite`] naming the first
-    /// value of `src` that is NaN or infinite, [`SubdivError::NoLimitRule`],
-    /// [`SubdivError::LimitSites`].
+    /// value of `src` that is NaN or infinite, [`SubdivError::NoLimitRule`].
+    ///
+    /// ```
+    /// use krpa_subdiv::{PrimvarRefiner, Refiner, TopologyDescriptor};
+    /// use krpa_scheme::{Options, SchemeKind};
+    /// // Doo-Sabin on a tetrahedron: vertex 0's limit is the centroid of its three corner
+    /// // points, each of which weighs it alpha_0 = 2/3 (a triangle's own corner).
+    /// let t = TopologyDescriptor::new(4, &[3; 4], &[0, 1, 2, 0, 3, 1, 0, 2, 3, 1, 3, 2]);
+    /// let r = Refiner::new(SchemeKind::DooSabin, Options::default(), &t).unwrap();
+    /// let p = [[1.0f64], [0.0], [0.0], [0.0]];
+    /// let mut l = vec![[0.0]; 4];
+    /// PrimvarRefiner::new(&r).limit(0, &p, &mut l, None).unwrap();
+    /// assert!((l[0][0] - 2.0 / 3.0).abs() < 1e-15);
+    /// ```
     ///
     /// ```
     /// use glam::DVec3;
@@ -559,7 +628,7 @@ impl PrimvarRefiner<'_> {
         tangents: Option<(&mut [P], &mut [P])>,
     ) -> Result<(), SubdivError> {
         check_sites(self.refiner().scheme(), false)?;
-        self.limit_sites(level, src, pos, tangents, true)
+        self.limit_sites(level, src, pos, tangents, false, true)
             .map(|_| ())
     }
 
@@ -602,19 +671,17 @@ impl PrimvarRefiner<'_> {
         tangents: Option<(&mut [P], &mut [P])>,
     ) -> Result<(), SubdivError> {
         check_sites(self.refiner().scheme(), true)?;
-        self.limit_sites(level, src, pos, tangents, true)
+        self.limit_sites(level, src, pos, tangents, true, true)
             .map(|_| ())
     }
 
-    /// As [`limit`](Self::limit) (primal schemes) or [`face_limit`](Self::face_limit) (the
-    /// dual schemes: one value per face), but the sites without a rule are skipped (their
-    /// outputs are left as they are) instead of failing: returns per site whether it has
-    /// one. Useful for sqrt(3) on open meshes and for tangents of the interpolating
-    /// schemes.
+    /// As [`limit`](Self::limit) (one value per vertex, every scheme), but the vertices
+    /// without a rule are skipped (their outputs are left as they are) instead of failing:
+    /// returns per vertex whether it has one. Useful for the dual schemes' boundaries, sqrt(3)
+    /// darts and tangents of the interpolating schemes.
     ///
     /// # Errors
-    /// As [`limit`](Self::limit), but no [`SubdivError::NoLimitRule`] and no
-    /// [`SubdivError::LimitSites`].
+    /// As [`limit`](Self::limit), but no [`SubdivError::NoLimitRule`].
     ///
     /// ```
     /// use krpa_subdiv::{PrimvarRefiner, Refiner, TopologyDescriptor};
@@ -635,7 +702,35 @@ impl PrimvarRefiner<'_> {
         pos: &mut [P],
         tangents: Option<(&mut [P], &mut [P])>,
     ) -> Result<Vec<bool>, SubdivError> {
-        self.limit_sites(level, src, pos, tangents, false)
+        self.limit_sites(level, src, pos, tangents, false, false)
+    }
+
+    /// As [`face_limit`](Self::face_limit), but the faces without a rule are skipped (their
+    /// outputs are left as they are) instead of failing: returns per face whether it has
+    /// one.
+    ///
+    /// # Errors
+    /// As [`face_limit`](Self::face_limit), but no [`SubdivError::NoLimitRule`].
+    ///
+    /// ```
+    /// use krpa_subdiv::{PrimvarRefiner, Refiner, TopologyDescriptor};
+    /// use krpa_scheme::{Options, SchemeKind};
+    /// let quad = TopologyDescriptor::new(4, &[4], &[0, 1, 2, 3]);
+    /// let r = Refiner::new(SchemeKind::MidEdge, Options::default(), &quad).unwrap();
+    /// let p = [[0.0f64], [4.0], [4.0], [0.0]];
+    /// let mut l = vec![[0.0]; 1];
+    /// assert_eq!(PrimvarRefiner::new(&r).face_limit_where_defined(0, &p, &mut l, None).unwrap(), vec![true]);
+    /// assert_eq!(l[0][0], 2.0);
+    /// ```
+    pub fn face_limit_where_defined<P: Primvar>(
+        &self,
+        level: usize,
+        src: &[P],
+        pos: &mut [P],
+        tangents: Option<(&mut [P], &mut [P])>,
+    ) -> Result<Vec<bool>, SubdivError> {
+        check_sites(self.refiner().scheme(), true)?;
+        self.limit_sites(level, src, pos, tangents, true, false)
     }
 
     fn limit_sites<P: Primvar>(
@@ -644,6 +739,7 @@ impl PrimvarRefiner<'_> {
         src: &[P],
         pos: &mut [P],
         tangents: Option<(&mut [P], &mut [P])>,
+        faces: bool,
         strict: bool,
     ) -> Result<Vec<bool>, SubdivError> {
         let r = self.refiner();
@@ -655,11 +751,7 @@ impl PrimvarRefiner<'_> {
         }
         let l = r.level(level);
         let n = l.num_vertices();
-        let sites = if r.scheme().limit_at_faces() {
-            l.num_faces()
-        } else {
-            n
-        };
+        let sites = if faces { l.num_faces() } else { n };
         for (what, len, want) in [
             ("limit source", src.len(), n),
             ("limit positions", pos.len(), sites),
@@ -688,7 +780,7 @@ impl PrimvarRefiner<'_> {
         let want = tangents.is_some();
         let mut defined = vec![false; sites];
         let mut first_error = None;
-        for_each_limit(r, level, want, |v, t| match t {
+        for_each_limit(r, level, faces, want, |v, t| match t {
             Ok(t) => {
                 defined[v] = true;
                 apply(&mut pos[v], src, &t.pos);
@@ -704,7 +796,7 @@ impl PrimvarRefiner<'_> {
             }
         });
         if strict && let Some((v, e)) = first_error {
-            return Err(no_rule_error(r.scheme(), level, v, e));
+            return Err(no_rule_error(r.scheme(), level, faces, v, e));
         }
         Ok(defined)
     }

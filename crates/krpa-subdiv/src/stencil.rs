@@ -198,12 +198,12 @@ impl StencilTable {
     /// Stencils of the limit positions (and, when `tangents`, of the two limit tangents) at
     /// the vertices of `level`, over the base vertices: the masks of
     /// [`PrimvarRefiner::limit`](crate::PrimvarRefiner::limit) composed with the refined
-    /// stencils of `level`, for every primal scheme where it has a rule.
+    /// stencils of `level`, for every scheme where it has a rule (the dual schemes: the
+    /// limit of each vertex's face one level down).
     ///
     /// # Errors
     /// [`SubdivError::NoSuchLevel`] when `level` was not refined,
-    /// [`SubdivError::NoLimitRule`] naming the first vertex without a rule,
-    /// [`SubdivError::LimitSites`] for the dual schemes (see [`face_limit`](Self::face_limit)).
+    /// [`SubdivError::NoLimitRule`] naming the first vertex without a rule.
     ///
     /// ```
     /// # use krpa_subdiv::*; use krpa_scheme::*;
@@ -221,7 +221,7 @@ impl StencilTable {
         tangents: bool,
     ) -> Result<[Self; 3], SubdivError> {
         crate::limit::check_sites(refiner.scheme(), false)?;
-        Self::limit_rows(refiner, level, tangents)
+        Self::limit_rows(refiner, level, false, tangents)
     }
 
     /// Stencils of the limit points (and, when `tangents`, of the two tangents) at the
@@ -246,12 +246,13 @@ impl StencilTable {
         tangents: bool,
     ) -> Result<[Self; 3], SubdivError> {
         crate::limit::check_sites(refiner.scheme(), true)?;
-        Self::limit_rows(refiner, level, tangents)
+        Self::limit_rows(refiner, level, true, tangents)
     }
 
     fn limit_rows(
         refiner: &Refiner,
         level: usize,
+        faces: bool,
         tangents: bool,
     ) -> Result<[Self; 3], SubdivError> {
         let rows = Self::rows(refiner, level)?;
@@ -264,7 +265,7 @@ impl StencilTable {
         let mut acc = vec![0.0; nb];
         let mut touched = Vec::new();
         let mut first_error = None;
-        crate::limit::for_each_limit(refiner, level, tangents, |site, t| {
+        crate::limit::for_each_limit(refiner, level, faces, tangents, |site, t| {
             let t = match t {
                 Ok(t) => t,
                 Err(e) => {
@@ -298,6 +299,7 @@ impl StencilTable {
             return Err(crate::limit::no_rule_error(
                 refiner.scheme(),
                 level,
+                faces,
                 site,
                 e,
             ));

@@ -399,9 +399,9 @@ proptest! {
         for l in 0..levels {
             let nf = r.level(l).num_faces();
             let mut here = vec![[0.0; 3]; nf];
-            let defined = pr.limit_where_defined(l, &one[l], &mut here, None).unwrap();
+            let defined = pr.face_limit_where_defined(l, &one[l], &mut here, None).unwrap();
             let mut below = vec![[0.0; 3]; r.level(l + 1).num_faces()];
-            let below_defined = pr.limit_where_defined(l + 1, &one[l + 1], &mut below, None).unwrap();
+            let below_defined = pr.face_limit_where_defined(l + 1, &one[l + 1], &mut below, None).unwrap();
             for f in 0..nf {
                 if defined[f] {
                     prop_assert!(below_defined[f], "level {l} face {f}: child without a limit");

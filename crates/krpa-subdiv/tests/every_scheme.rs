@@ -6,7 +6,8 @@
 //! * refined points, stencils and limits are bit-identical on one and two rayon threads;
 //! * limit positions are invariant under one more refinement step: the limit of a vertex of
 //!   level L equals that of its child vertex at level L + 1 (for the dual schemes, the limit
-//!   point of face f at level L equals that of its child face f), 1e-10 of the bounding box;
+//!   point of face f at level L equals that of its child face f; their vertex limits are
+//!   checked in tests/vertex_limits.rs), 1e-10 of the bounding box;
 //!   a site with a rule keeps one one level down;
 //! * limit tangents span the same plane at a site and at its child (normals parallel).
 //!
@@ -125,13 +126,20 @@ fn limits(
         l.num_vertices()
     };
     let mut pos = vec![[0.0; 3]; n];
-    let ok = pr
-        .limit_where_defined(level, values, &mut pos, None)
-        .map_err(|e| e.to_string())?;
+    let faces = r.scheme().limit_at_faces();
+    let ok = if faces {
+        pr.face_limit_where_defined(level, values, &mut pos, None)
+    } else {
+        pr.limit_where_defined(level, values, &mut pos, None)
+    }
+    .map_err(|e| e.to_string())?;
     let (mut a, mut b, mut pos2) = (vec![[0.0; 3]; n], vec![[0.0; 3]; n], vec![[0.0; 3]; n]);
-    let ok_t = pr
-        .limit_where_defined(level, values, &mut pos2, Some((&mut a, &mut b)))
-        .map_err(|e| e.to_string())?;
+    let ok_t = if faces {
+        pr.face_limit_where_defined(level, values, &mut pos2, Some((&mut a, &mut b)))
+    } else {
+        pr.limit_where_defined(level, values, &mut pos2, Some((&mut a, &mut b)))
+    }
+    .map_err(|e| e.to_string())?;
     let p = (0..n).map(|i| ok[i].then_some(pos[i])).collect();
     let t = (0..n).map(|i| ok_t[i].then_some((a[i], b[i]))).collect();
     Ok((p, t))

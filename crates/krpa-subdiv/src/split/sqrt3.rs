@@ -168,7 +168,7 @@ pub(crate) fn decayed(s: f32) -> f32 {
 
 /// The child vertex count, the child triangles and the child tags (see the module
 /// documentation).
-fn faces(p: &Level, trisect: bool) -> Result<(usize, Vec<u32>, ChildTags), SubdivError> {
+pub(crate) fn faces(p: &Level, trisect: bool) -> Result<(usize, Vec<u32>, ChildTags), SubdivError> {
     let (nv, ne, nf) = (p.num_vertices(), p.num_edges(), p.num_faces());
     let mut tags = ChildTags::default();
     // Per face: its crease corner in a trisecting step (at most one).
