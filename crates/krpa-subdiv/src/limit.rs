@@ -250,8 +250,7 @@ fn dual_vertex_terms(
         tan2: Vec::new(),
     };
     let step = crate::limit_step::DualStep::new(l, scheme);
-    let mut scratch = [Vec::new(), Vec::new(), Vec::new()];
-    let (mut children, mut child) = (Vec::new(), Vec::new());
+    let mut scratch = crate::limit_step::DualScratch::default();
     for v in 0..l.num_vertices() {
         clear(&mut t);
         if l.vertex_edges(v).is_empty() {
@@ -259,15 +258,7 @@ fn dual_vertex_terms(
             f(v, Ok(&t));
             continue;
         }
-        match step.terms(
-            l,
-            v,
-            tangents,
-            &mut scratch,
-            &mut children,
-            &mut child,
-            &mut t,
-        ) {
+        match step.terms(l, v, tangents, &mut scratch, &mut t) {
             Ok(()) => f(v, Ok(&t)),
             Err(e) => f(v, Err(e)),
         }

@@ -145,6 +145,14 @@ impl Sqrt3Step {
     }
 }
 
+/// Buffers of [`DualStep::terms`], reused from vertex to vertex.
+#[derive(Default)]
+pub(crate) struct DualScratch {
+    weights: [Vec<f64>; 3],
+    children: Vec<u32>,
+    child: Vec<(u32, f64)>,
+}
+
 /// A dual step (Doo-Sabin or mid-edge) from a level: its weights and the child vertex of
 /// each parent corner (Doo-Sabin) or edge (mid-edge).
 pub(crate) struct DualStep {
@@ -205,9 +213,7 @@ impl DualStep {
         l: &Level,
         v: usize,
         tangents: bool,
-        scratch: &mut [Vec<f64>; 3],
-        children: &mut Vec<u32>,
-        child: &mut Vec<(u32, f64)>,
+        scratch: &mut DualScratch,
         out: &mut LimitTerms,
     ) -> Result<(), NoRule> {
         use crate::split::dual::{face_is_smooth, is_interior};
@@ -235,6 +241,11 @@ impl DualStep {
                 reason: "a dual-scheme vertex beside a crease, semi-sharp edge or sharp vertex",
             });
         }
+        let DualScratch {
+            weights,
+            children,
+            child,
+        } = scratch;
         children.clear();
         if doo {
             for (&f, &j) in l.vertex_faces(v).iter().zip(l.vertex_face_corners(v)) {
@@ -243,14 +254,14 @@ impl DualStep {
         } else {
             children.extend(l.vertex_edges(v).iter().map(|&e| self.child[e as usize]));
         }
-        if children.iter().any(|&c| c == u32::MAX) {
+        if children.contains(&u32::MAX) {
             return Err(NoRule {
                 what: "position",
                 reason: "a dual-scheme vertex beside a crease, semi-sharp edge or sharp vertex",
             });
         }
         let k = children.len();
-        let [w, c, s] = scratch;
+        let [w, c, s] = weights;
         if doo {
             DooSabin::face_limit_weights(k, w);
             DooSabin::face_tangent_weights(k, c, s);
