@@ -60,8 +60,8 @@ impl Own {
     }
 
     /// Whether `--limit` is built ([`SchemeKind::has_limit`](krpa_scheme::SchemeKind::has_limit):
-    /// limits at vertices, every primal scheme; not the dual schemes, whose limit points are
-    /// at faces).
+    /// limits at vertices, every scheme; the dual schemes' from the face a vertex's children
+    /// make one level down).
     pub fn has_limit(self) -> bool {
         self.kind().has_limit()
     }
