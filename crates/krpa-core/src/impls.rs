@@ -57,21 +57,36 @@ impl<S: Real, const N: usize> Linear for [S; N] {
     fn zero() -> Self {
         [S::zero(); N]
     }
+    // In-place loops over a copy rather than `core::array::from_fn`, whose loop the
+    // optimiser does not always unroll for small `N` (the subdivision inner loops are
+    // dominated by `add_scaled` on `[f64; 3]`); the operations and their order are the same.
     #[inline]
-    fn add(self, o: Self) -> Self {
-        core::array::from_fn(|i| self[i] + o[i])
+    fn add(mut self, o: Self) -> Self {
+        for (a, &b) in self.iter_mut().zip(o.iter()) {
+            *a = *a + b;
+        }
+        self
     }
     #[inline]
-    fn sub(self, o: Self) -> Self {
-        core::array::from_fn(|i| self[i] - o[i])
+    fn sub(mut self, o: Self) -> Self {
+        for (a, &b) in self.iter_mut().zip(o.iter()) {
+            *a = *a - b;
+        }
+        self
     }
     #[inline]
-    fn scale(self, s: S) -> Self {
-        core::array::from_fn(|i| self[i] * s)
+    fn scale(mut self, s: S) -> Self {
+        for a in self.iter_mut() {
+            *a = *a * s;
+        }
+        self
     }
     #[inline]
-    fn add_scaled(self, o: Self, s: S) -> Self {
-        core::array::from_fn(|i| self[i] + o[i] * s)
+    fn add_scaled(mut self, o: Self, s: S) -> Self {
+        for (a, &b) in self.iter_mut().zip(o.iter()) {
+            *a = *a + b * s;
+        }
+        self
     }
 }
 

@@ -234,12 +234,18 @@ impl Scratch {
     /// The vertex, edge and face weights of the smooth vertex mask of valence `n`, computed
     /// once per valence (Loop's beta needs a cosine). The masks of every scheme are the same
     /// on every edge (and face) of a smooth vertex.
+    #[inline]
     fn smooth_weights<S: Scheme>(&mut self, options: &Options, n: usize) -> (f64, f64, f64) {
-        if let Some(&w) = self.smooth.get(n)
-            && !w.0.is_nan()
-        {
-            return w;
+        match self.smooth.get(n) {
+            Some(&w) if !w.0.is_nan() => w,
+            _ => self.smooth_weights_new::<S>(options, n),
         }
+    }
+
+    /// [`smooth_weights`](Self::smooth_weights) of a valence not cached yet.
+    #[cold]
+    #[inline(never)]
+    fn smooth_weights_new<S: Scheme>(&mut self, options: &Options, n: usize) -> (f64, f64, f64) {
         S::smooth_vertex_mask_with(
             options,
             &VertexNeighborhood::new(n, 0.0, &[], &[]),
@@ -275,12 +281,18 @@ impl Scratch {
     }
 
     /// The face-point weight of each corner of an `n`-gon ([`Scheme::face_vertex_mask`]).
+    #[inline]
     fn centroid_weight<S: Scheme>(&mut self, n: usize) -> f64 {
-        if let Some(&w) = self.centroid.get(n)
-            && !w.is_nan()
-        {
-            return w;
+        match self.centroid.get(n) {
+            Some(&w) if !w.is_nan() => w,
+            _ => self.centroid_weight_new::<S>(n),
         }
+    }
+
+    /// [`centroid_weight`](Self::centroid_weight) of a face size not cached yet.
+    #[cold]
+    #[inline(never)]
+    fn centroid_weight_new<S: Scheme>(&mut self, n: usize) -> f64 {
         S::face_vertex_mask(n, &mut self.mask);
         let w = self.mask.vertex.first().copied().unwrap_or(0.0);
         cache(&mut self.centroid, n, w, f64::NAN);
@@ -288,13 +300,24 @@ impl Scratch {
     }
 
     /// The valence-free weights of the fast paths ([`Fixed`]).
+    #[inline]
     fn fixed<S: Scheme>(&mut self, options: &Options) -> Fixed {
-        if let Some(f) = self.fixed {
-            return f;
+        match self.fixed {
+            Some(f) => f,
+            None => {
+                let f = Self::fixed_new::<S>(&mut self.mask, options);
+                self.fixed = Some(f);
+                f
+            }
         }
+    }
+
+    /// The [`Fixed`] weights of scheme `S`, read from its masks.
+    #[cold]
+    #[inline(never)]
+    fn fixed_new<S: Scheme>(m: &mut Mask, options: &Options) -> Fixed {
         let r = S::REGULAR_FACE_SIZE as u32;
         let sizes = [r, r];
-        let m = &mut self.mask;
         S::crease_edge_mask(&EdgeNeighborhood::new(SHARPNESS_INFINITE, &sizes), m);
         let crease_edge = [m.vertex[0], m.vertex[1]];
         S::smooth_edge_mask(options, &EdgeNeighborhood::new(0.0, &sizes), m);
@@ -303,14 +326,12 @@ impl Scratch {
         let smooth_edge_faces = [face(0), face(1)];
         let es = [SHARPNESS_INFINITE; 2];
         S::corner_vertex_mask(&VertexNeighborhood::new(1, SHARPNESS_INFINITE, &es, &es), m);
-        let f = Fixed {
+        Fixed {
             crease_edge,
             smooth_edge,
             smooth_edge_faces,
             corner: m.vertex[0],
-        };
-        self.fixed = Some(f);
-        f
+        }
     }
 
     fn new() -> Self {
@@ -540,6 +561,7 @@ impl Step<'_> {
         out
     }
 
+    #[inline]
     fn face_points<S: Scheme, K: Sink>(&self, faces: Range<usize>, sink: &mut K, sc: &mut Scratch) {
         let parent = self.parent;
         for f in faces {
@@ -554,6 +576,7 @@ impl Step<'_> {
         }
     }
 
+    #[inline]
     fn edge_points<S: Scheme, K: Sink>(&self, edges: Range<usize>, sink: &mut K, sc: &mut Scratch) {
         let (options, parent) = (self.options, self.parent);
         let fb = self.bases.1;
@@ -624,6 +647,7 @@ impl Step<'_> {
         }
     }
 
+    #[inline]
     fn vertex_points<S: Scheme, K: Sink>(
         &self,
         verts: Range<usize>,
