@@ -63,28 +63,28 @@ impl<S: Real, const N: usize> Linear for [S; N] {
     #[inline]
     fn add(mut self, o: Self) -> Self {
         for (a, &b) in self.iter_mut().zip(o.iter()) {
-            *a = *a + b;
+            *a += b;
         }
         self
     }
     #[inline]
     fn sub(mut self, o: Self) -> Self {
         for (a, &b) in self.iter_mut().zip(o.iter()) {
-            *a = *a - b;
+            *a -= b;
         }
         self
     }
     #[inline]
     fn scale(mut self, s: S) -> Self {
         for a in self.iter_mut() {
-            *a = *a * s;
+            *a *= s;
         }
         self
     }
     #[inline]
     fn add_scaled(mut self, o: Self, s: S) -> Self {
         for (a, &b) in self.iter_mut().zip(o.iter()) {
-            *a = *a + b * s;
+            *a += b * s;
         }
         self
     }
