@@ -40,7 +40,7 @@ use std::io::Write;
 use std::path::Path;
 
 use crate::error::{FileErrorKind, MeshError};
-use crate::io_util::{Precision, TextOut};
+use crate::io_util::{Chunking, Fmt, Precision, TextOut};
 use crate::tags::{
     CreaseMethod, EdgeCrease, InterpolateBoundary, RawTag, SubdivTags, TriangleSubdivision,
 };
@@ -957,7 +957,76 @@ fn check_attributes(a: &FaceAttributes, faces: usize) -> Result<(), WriteError> 
     Ok(())
 }
 
+/// The lines of face `f` (its corners `corners`): the grouping statements whose value
+/// changes at `f` (all of them at the first face), then the `f` line.
+fn face_line(o: &mut Fmt, d: &ObjData, f: usize, corners: std::ops::Range<usize>) {
+    let a = &d.attributes;
+    // A grouping statement before the first face and where its value changes.
+    fn changed(v: &[Option<u32>], f: usize) -> Option<&Option<u32>> {
+        v.get(f).filter(|x| f == 0 || v.get(f - 1) != Some(x))
+    }
+    for (kw, per_face, names) in [
+        (&b"o"[..], &a.face_objects, &a.objects),
+        (b"g", &a.face_groups, &a.groups),
+        (b"usemtl", &a.face_materials, &a.materials),
+    ] {
+        if let Some(x) = changed(per_face, f) {
+            o.bytes(kw);
+            if let Some(i) = x {
+                o.push(b' ');
+                o.bytes(names[*i as usize].as_bytes());
+            }
+            o.push(b'\n');
+        }
+    }
+    if let Some(&g) = a.face_smoothing.get(f)
+        && (f == 0 || a.face_smoothing[f - 1] != g)
+    {
+        o.bytes(b"s ");
+        if g == 0 {
+            o.bytes(b"off");
+        } else {
+            o.uint(u64::from(g));
+        }
+        o.push(b'\n');
+    }
+    o.push(b'f');
+    for k in corners {
+        o.push(b' ');
+        o.uint(u64::from(d.face_vertices[k]) + 1);
+        match (&d.face_texcoords, &d.face_normals) {
+            (None, None) => {}
+            (Some(t), None) => {
+                o.push(b'/');
+                o.uint(u64::from(t[k]) + 1);
+            }
+            (None, Some(nn)) => {
+                o.push(b'/');
+                o.push(b'/');
+                o.uint(u64::from(nn[k]) + 1);
+            }
+            (Some(t), Some(nn)) => {
+                o.push(b'/');
+                o.uint(u64::from(t[k]) + 1);
+                o.push(b'/');
+                o.uint(u64::from(nn[k]) + 1);
+            }
+        }
+    }
+    o.push(b'\n');
+}
+
 fn write_obj_inner(w: impl Write, d: &ObjData, precision: Precision) -> Result<(), WriteError> {
+    write_obj_chunked(w, d, precision, Chunking::DEFAULT)
+}
+
+/// [`write_obj_inner`] with the line runs cut by `chunking` (the tests cut them small).
+pub(crate) fn write_obj_chunked(
+    w: impl Write,
+    d: &ObjData,
+    precision: Precision,
+    chunking: Chunking,
+) -> Result<(), WriteError> {
     let total: usize = d.face_sizes.iter().map(|&n| n as usize).sum();
     let check = |len: usize| {
         if len != total {
@@ -984,7 +1053,7 @@ fn write_obj_inner(w: impl Write, d: &ObjData, precision: Precision) -> Result<(
     }
     let a = &d.attributes;
     check_attributes(a, d.face_sizes.len())?;
-    let mut o = TextOut::new(w, precision);
+    let mut o = TextOut::with_chunking(w, precision, chunking);
     // Bytes go to the buffer without a check; it is handed to the writer at each line end
     // (a line as long as a face of a million corners just grows the buffer).
     if !a.material_libraries.is_empty() {
@@ -995,78 +1064,52 @@ fn write_obj_inner(w: impl Write, d: &ObjData, precision: Precision) -> Result<(
         }
         o.newline()?;
     }
-    for p in &d.positions {
-        o.push(b'v');
-        o.floats(p)?;
-        o.newline()?;
-    }
-    for t in &d.texcoords {
-        o.bytes(b"vt")?;
-        o.floats(t)?;
-        o.newline()?;
-    }
-    for n in &d.normals {
-        o.bytes(b"vn")?;
-        o.floats(n)?;
-        o.newline()?;
-    }
+    // The long runs of lines go through `chunked` (in parallel with the `rayon` feature).
+    o.chunked(d.positions.len(), |t, r| {
+        for p in &d.positions[r] {
+            t.push(b'v');
+            t.floats(p);
+            t.push(b'\n');
+        }
+    })?;
+    o.chunked(d.texcoords.len(), |t, r| {
+        for p in &d.texcoords[r] {
+            t.bytes(b"vt");
+            t.floats(p);
+            t.push(b'\n');
+        }
+    })?;
+    o.chunked(d.normals.len(), |t, r| {
+        for p in &d.normals[r] {
+            t.bytes(b"vn");
+            t.floats(p);
+            t.push(b'\n');
+        }
+    })?;
+    // The first corner of every `stride`-th face, so that a chunk finds its first corner
+    // without summing the sizes before it.
+    let stride = o.chunking().seq;
+    let mut starts = Vec::with_capacity(d.face_sizes.len() / stride + 1);
     let mut c = 0usize;
     for (f, &n) in d.face_sizes.iter().enumerate() {
-        // A grouping statement before the first face and where its value changes.
-        fn changed(v: &[Option<u32>], f: usize) -> Option<&Option<u32>> {
-            v.get(f).filter(|x| f == 0 || v.get(f - 1) != Some(x))
+        if f % stride == 0 {
+            starts.push(c);
         }
-        for (kw, per_face, names) in [
-            (&b"o"[..], &a.face_objects, &a.objects),
-            (b"g", &a.face_groups, &a.groups),
-            (b"usemtl", &a.face_materials, &a.materials),
-        ] {
-            if let Some(x) = changed(per_face, f) {
-                o.bytes(kw)?;
-                if let Some(i) = x {
-                    o.push(b' ');
-                    o.bytes(names[*i as usize].as_bytes())?;
-                }
-                o.newline()?;
-            }
-        }
-        if let Some(&g) = a.face_smoothing.get(f)
-            && (f == 0 || a.face_smoothing[f - 1] != g)
-        {
-            o.bytes(b"s ")?;
-            if g == 0 {
-                o.bytes(b"off")?;
-            } else {
-                o.uint(u64::from(g))?;
-            }
-            o.newline()?;
-        }
-        o.push(b'f');
-        for k in c..c + n as usize {
-            o.push(b' ');
-            o.uint(u64::from(d.face_vertices[k]) + 1)?;
-            match (&d.face_texcoords, &d.face_normals) {
-                (None, None) => {}
-                (Some(t), None) => {
-                    o.push(b'/');
-                    o.uint(u64::from(t[k]) + 1)?;
-                }
-                (None, Some(nn)) => {
-                    o.push(b'/');
-                    o.push(b'/');
-                    o.uint(u64::from(nn[k]) + 1)?;
-                }
-                (Some(t), Some(nn)) => {
-                    o.push(b'/');
-                    o.uint(u64::from(t[k]) + 1)?;
-                    o.push(b'/');
-                    o.uint(u64::from(nn[k]) + 1)?;
-                }
-            }
-        }
-        o.newline()?;
         c += n as usize;
     }
+    o.chunked(d.face_sizes.len(), |t, r| {
+        let base = r.start - r.start % stride;
+        let mut c = starts[r.start / stride]
+            + d.face_sizes[base..r.start]
+                .iter()
+                .map(|&n| n as usize)
+                .sum::<usize>();
+        for f in r {
+            let n = d.face_sizes[f] as usize;
+            face_line(t, d, f, c..c + n);
+            c += n;
+        }
+    })?;
     let t = &d.tags;
     if let Some(ib) = t.interpolate_boundary {
         o.bytes(b"t interpolateboundary 1/0/0 ")?;

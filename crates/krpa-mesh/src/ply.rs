@@ -5,7 +5,7 @@ use std::io::{Read, Write};
 use std::path::Path;
 
 use crate::error::{FileErrorKind, MeshError};
-use crate::io_util::{Precision, TextOut, open_limited};
+use crate::io_util::{Chunking, Fmt, Precision, TextOut, open_limited};
 use crate::obj::{ObjData, WriteError};
 
 /// The encoding of a PLY body.
@@ -924,75 +924,89 @@ fn per_vertex<const N: usize>(
     Some(out)
 }
 
-/// A sink of binary or ASCII values.
-struct Out<W: Write> {
-    t: TextOut<W>,
+/// A sink of binary or ASCII values, over one chunk's buffer.
+struct Out<'a> {
+    t: &'a mut Fmt,
     enc: PlyEncoding,
     first: bool,
 }
 
-impl<W: Write> Out<W> {
-    fn f64(&mut self, x: f64) -> std::io::Result<()> {
+impl Out<'_> {
+    #[inline]
+    fn f64(&mut self, x: f64) {
         match self.enc {
             PlyEncoding::Ascii => {
-                self.sep()?;
+                self.sep();
                 self.t.float(x)
             }
             PlyEncoding::BinaryLittleEndian => self.t.bytes(&x.to_le_bytes()),
             PlyEncoding::BinaryBigEndian => self.t.bytes(&x.to_be_bytes()),
         }
     }
-    fn f32(&mut self, x: f32) -> std::io::Result<()> {
+    #[inline]
+    fn f32(&mut self, x: f32) {
         match self.enc {
             PlyEncoding::Ascii => {
-                self.sep()?;
+                self.sep();
                 self.t.float(f64::from(x))
             }
             PlyEncoding::BinaryLittleEndian => self.t.bytes(&x.to_le_bytes()),
             PlyEncoding::BinaryBigEndian => self.t.bytes(&x.to_be_bytes()),
         }
     }
-    fn u8(&mut self, x: u8) -> std::io::Result<()> {
+    #[inline]
+    fn u8(&mut self, x: u8) {
         match self.enc {
             PlyEncoding::Ascii => {
-                self.sep()?;
+                self.sep();
                 self.t.uint(u64::from(x))
             }
-            _ => self.t.bytes(&[x]),
+            _ => self.t.push(x),
         }
     }
-    fn u32(&mut self, x: u32) -> std::io::Result<()> {
+    #[inline]
+    fn u32(&mut self, x: u32) {
         match self.enc {
             PlyEncoding::Ascii => {
-                self.sep()?;
+                self.sep();
                 self.t.uint(u64::from(x))
             }
             PlyEncoding::BinaryLittleEndian => self.t.bytes(&x.to_le_bytes()),
             PlyEncoding::BinaryBigEndian => self.t.bytes(&x.to_be_bytes()),
         }
     }
-    fn count(&mut self, wide: bool, n: u32) -> std::io::Result<()> {
+    #[inline]
+    fn count(&mut self, wide: bool, n: u32) {
         if wide { self.u32(n) } else { self.u8(n as u8) }
     }
-    fn sep(&mut self) -> std::io::Result<()> {
+    #[inline]
+    fn sep(&mut self) {
         if self.first {
             self.first = false;
-            Ok(())
         } else {
-            self.t.bytes(b" ")
+            self.t.push(b' ')
         }
     }
-    fn end(&mut self) -> std::io::Result<()> {
+    #[inline]
+    fn end(&mut self) {
         self.first = true;
         if self.enc == PlyEncoding::Ascii {
-            self.t.newline()
-        } else {
-            Ok(())
+            self.t.push(b'\n')
         }
     }
 }
 
 fn write_ply_inner(w: impl Write, d: &ObjData, enc: PlyEncoding) -> Result<(), WriteError> {
+    write_ply_chunked(w, d, enc, Chunking::DEFAULT)
+}
+
+/// [`write_ply_inner`] with the element runs cut by `chunking` (the tests cut them small).
+pub(crate) fn write_ply_chunked(
+    w: impl Write,
+    d: &ObjData,
+    enc: PlyEncoding,
+    chunking: Chunking,
+) -> Result<(), WriteError> {
     let total: usize = d.face_sizes.iter().map(|&n| n as usize).sum();
     if total != d.face_vertices.len() {
         return Err(WriteError::Mesh(MeshError::FaceSizeMismatch {
@@ -1028,7 +1042,7 @@ fn write_ply_inner(w: impl Write, d: &ObjData, enc: PlyEncoding) -> Result<(), W
     let max_face = d.face_sizes.iter().copied().max().unwrap_or(0);
     let wide = max_face > 255;
     let wide_uv = 2 * u64::from(max_face) > 255;
-    let mut t = TextOut::new(w, Precision::Shortest);
+    let mut t = TextOut::with_chunking(w, Precision::Shortest, chunking);
     let mut h = String::new();
     h.push_str("ply\nformat ");
     h.push_str(enc.header_name());
@@ -1068,57 +1082,83 @@ fn write_ply_inner(w: impl Write, d: &ObjData, enc: PlyEncoding) -> Result<(), W
     }
     h.push_str("end_header\n");
     t.bytes(h.as_bytes())?;
-    let mut o = Out {
-        t,
-        enc,
-        first: true,
-    };
-    for (i, p) in d.positions.iter().enumerate() {
-        for &x in p {
-            o.f64(x)?;
-        }
-        if let Some(n) = &n_v {
-            for &x in &n[i] {
-                o.f64(x)?;
+    // The elements go through `chunked` (in parallel with the `rayon` feature), ASCII and
+    // binary alike.
+    t.chunked(nv, |t, r| {
+        let mut o = Out {
+            t,
+            enc,
+            first: true,
+        };
+        for i in r {
+            for &x in &d.positions[i] {
+                o.f64(x);
             }
-        }
-        if let Some(uv) = &uv_v {
-            for &x in &uv[i] {
-                o.f64(x)?;
-            }
-        }
-        if colours {
-            let c = d.vertex_colors[i];
-            let k = if alpha { 4 } else { 3 };
-            for &x in &c[..k] {
-                if c8 {
-                    o.u8((x * 255.0).round() as u8)?;
-                } else {
-                    o.f32(x)?;
+            if let Some(n) = &n_v {
+                for &x in &n[i] {
+                    o.f64(x);
                 }
             }
-        }
-        o.end()?;
-    }
-    let mut at = 0usize;
-    for &n in &d.face_sizes {
-        let face = &d.face_vertices[at..at + n as usize];
-        o.count(wide, n)?;
-        for &v in face {
-            o.u32(v)?;
-        }
-        if let Some(ft) = uv_c {
-            o.count(wide_uv, 2 * n)?;
-            for &i in &ft[at..at + n as usize] {
-                let uv = d.texcoords[i as usize];
-                o.f64(uv[0])?;
-                o.f64(uv[1])?;
+            if let Some(uv) = &uv_v {
+                for &x in &uv[i] {
+                    o.f64(x);
+                }
             }
+            if colours {
+                let c = d.vertex_colors[i];
+                let k = if alpha { 4 } else { 3 };
+                for &x in &c[..k] {
+                    if c8 {
+                        o.u8((x * 255.0).round() as u8);
+                    } else {
+                        o.f32(x);
+                    }
+                }
+            }
+            o.end();
         }
-        o.end()?;
+    })?;
+    // The first corner of every `stride`-th face (see the OBJ writer).
+    let stride = t.chunking().seq;
+    let mut starts = Vec::with_capacity(d.face_sizes.len() / stride + 1);
+    let mut at = 0usize;
+    for (f, &n) in d.face_sizes.iter().enumerate() {
+        if f % stride == 0 {
+            starts.push(at);
+        }
         at += n as usize;
     }
-    o.t.finish()?;
+    t.chunked(d.face_sizes.len(), |t, r| {
+        let base = r.start - r.start % stride;
+        let mut at = starts[r.start / stride]
+            + d.face_sizes[base..r.start]
+                .iter()
+                .map(|&n| n as usize)
+                .sum::<usize>();
+        let mut o = Out {
+            t,
+            enc,
+            first: true,
+        };
+        for &n in &d.face_sizes[r] {
+            let face = &d.face_vertices[at..at + n as usize];
+            o.count(wide, n);
+            for &v in face {
+                o.u32(v);
+            }
+            if let Some(ft) = uv_c {
+                o.count(wide_uv, 2 * n);
+                for &i in &ft[at..at + n as usize] {
+                    let uv = d.texcoords[i as usize];
+                    o.f64(uv[0]);
+                    o.f64(uv[1]);
+                }
+            }
+            o.end();
+            at += n as usize;
+        }
+    })?;
+    t.finish()?;
     Ok(())
 }
 
