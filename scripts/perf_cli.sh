@@ -6,6 +6,13 @@
 #
 #   scripts/perf_cli.sh            # build (release), 3 runs each
 #   RUNS=5 LEVEL=3 scripts/perf_cli.sh
+#   WRITE_MESH=ArmorGuy scripts/perf_cli.sh   # also the write-phase table (below)
+#
+# With WRITE_MESH set, a second table follows: krpa's OBJ write phase on that mesh with
+# --threads 1 and 2, RUNS runs each, under `strace -f -e trace=fsync -T` (only fsync is
+# traced, through seccomp): bytes / write phase (`--stats` ns.write, the fsync of the
+# temporary file included) and bytes / (write phase - fsync time), the writer without the
+# final sync.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 RUNS=${RUNS:-3}
@@ -15,7 +22,7 @@ TMP=${TMPDIR:-/tmp}/krpa-perf-cli.$$
 mkdir -p "$TMP"
 trap 'rm -rf "$TMP"' EXIT
 
-cargo build --release -q -p krpa-cli -p ffi-ref --bins
+[ -n "${SKIP_BUILD:-}" ] || cargo build --release -q -p krpa-cli -p ffi-ref --bins
 KRPA=target/release/krpa
 OSD=target/release/osd_subdivide
 
@@ -72,4 +79,30 @@ for m in $MESHES; do
                    m, n, w, u, r, bv, b / 1e6, (w > 0 ? b / 1e6 / w : 0), ws, wr }'
     done
 done
+if [ -n "${WRITE_MESH:-}" ]; then
+    in=tests/data/meshes/$WRITE_MESH.obj
+    printf '\n| mesh | threads | output MB | write phase s | fsync s | MB/s with fsync | MB/s without fsync |\n'
+    printf '|---|---:|---:|---:|---:|---:|---:|\n'
+    for t in 1 2; do
+        : >"$TMP/w$t"
+        for _ in $(seq "$RUNS"); do
+            rm -f "$TMP/a.obj"
+            strace -f --seccomp-bpf -e trace=fsync -T -o "$TMP/strace" "$KRPA" subdivide --stats \
+                --threads "$t" --scheme catmull-clark --levels "$LEVEL" "$in" -o "$TMP/a.obj" \
+                2>"$TMP/err" >/dev/null
+            ws=$(grep -o '"write":[0-9]*' "$TMP/err" | cut -d: -f2)
+            fs=$(grep -o '<[0-9.]*>' "$TMP/strace" | tr -d '<>' | awk '{ s += $1 } END { print s + 0 }')
+            b=$(stat -c %s "$TMP/a.obj")
+            echo "$WRITE_MESH write threads $t: write $ws ns, fsync $fs s, $b bytes" >&2
+            echo "$ws $fs $b $(awk -v ws="$ws" -v fs="$fs" 'BEGIN { printf "%.6f", ws / 1e9 - fs }')" >>"$TMP/w$t"
+        done
+        ws=$(cut -d' ' -f1 "$TMP/w$t" | median)
+        fs=$(cut -d' ' -f2 "$TMP/w$t" | median)
+        b=$(cut -d' ' -f3 "$TMP/w$t" | median)
+        ns=$(cut -d' ' -f4 "$TMP/w$t" | median)
+        awk -v m="$WRITE_MESH" -v t="$t" -v ws="$ws" -v fs="$fs" -v b="$b" -v ns="$ns" 'BEGIN {
+            w = ws / 1e9; printf "| %s L'"$LEVEL"' | %d | %.1f | %.3f | %.3f | %.0f | %.0f |\n",
+            m, t, b / 1e6, w, fs, b / 1e6 / w, b / 1e6 / ns }'
+    done
+fi
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)" >&2

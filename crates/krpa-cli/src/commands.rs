@@ -130,7 +130,7 @@ pub fn subdivide(a: &SubdivideArgs) -> Result<(), CliError> {
                 a.scheme.name()
             ));
         }
-        return finish(a, r, read_ns, out_format, threads, large, laps);
+        return finish(a, r, read_ns, out_format, (&pool, threads), large, laps);
     }
     let scheme = engine::kind(a.scheme)?;
     let mut options = engine::options(&data.tags, a.boundary, a.creasing);
@@ -162,7 +162,7 @@ pub fn subdivide(a: &SubdivideArgs) -> Result<(), CliError> {
     let mut r = result?;
     r.times.reconcile(setup_ns, laps.lap());
     b.finish_and_clear();
-    finish(a, r, read_ns, out_format, threads, large, laps)
+    finish(a, r, read_ns, out_format, (&pool, threads), large, laps)
 }
 
 /// krpa-subdiv's parallel parts (child topology and interpolation) run on a local pool of
@@ -205,13 +205,14 @@ fn write_with(
     })
 }
 
-/// Writes the result of `krpa subdivide` and its stats line.
+/// Writes the result of `krpa subdivide` (its lines formatted on the run's pool) and its
+/// stats line.
 fn finish(
     a: &SubdivideArgs,
     mut r: engine::Subdivided,
     read_ns: u64,
     out_format: Format,
-    threads: usize,
+    (pool, threads): (&rayon::ThreadPool, usize),
     large: bool,
     mut laps: Laps,
 ) -> Result<(), CliError> {
@@ -220,7 +221,7 @@ fn finish(
     if out_format != Format::Obj && !r.data.tags.holes.is_empty() {
         drop_holes(&mut r.data);
     }
-    let written = write_with(&a.output, &r.data, a.precision);
+    let written = pool.install(|| write_with(&a.output, &r.data, a.precision));
     b.finish_and_clear();
     written?;
     // Freeing the output is part of writing it (not left for after the stats line).
@@ -319,14 +320,7 @@ pub fn convert(
     let (data, _) = read_mesh(input)?;
     write_mesh_with(output, &data, precision)?;
     note_precision(target, precision);
-    let lost = target.cannot_hold(&data);
-    if !lost.is_empty() {
-        eprintln!(
-            "krpa: note: {} cannot hold {}; they are not written",
-            target.name().to_ascii_uppercase(),
-            lost.join(", ")
-        );
-    }
+    note_lost(target, &data);
     if target.triangles_only() && data.face_sizes.iter().any(|&n| n > 3) {
         eprintln!(
             "krpa: note: {} holds triangles only; polygons are cut into fans from their first corner (krpa triangulate --ears for non-convex ones)",
@@ -338,7 +332,9 @@ pub fn convert(
 
 /// `krpa triangulate`: every polygon cut into triangles by the half-edge mesh's
 /// [`SurfaceMesh::triangulate`](krpa_mesh::SurfaceMesh::triangulate) (fan or ear
-/// clipping); tags on existing edges and vertices are kept, new diagonals are smooth.
+/// clipping), through [`ObjData::triangulate`]: tags on existing edges and vertices are
+/// kept, new diagonals are smooth, each triangle keeps its polygon's group, object,
+/// material and smoothing group and its corners' `vt` / `vn` indices.
 pub fn triangulate(
     input: &Path,
     output: &Path,
@@ -347,20 +343,28 @@ pub fn triangulate(
 ) -> Result<(), CliError> {
     let target = Format::of(output)?;
     let (data, _) = read_mesh(input)?;
-    let (mut mesh, _) =
-        krpa_mesh::SurfaceMesh::from_obj(&data, Default::default()).map_err(crate::meshio::bad)?;
     let method = if ears {
         krpa_mesh::Triangulation::EarClipping
     } else {
         krpa_mesh::Triangulation::Fan
     };
-    let faces: Vec<_> = mesh.faces().collect();
-    for f in faces {
-        mesh.triangulate(f, method).map_err(crate::meshio::bad)?;
-    }
-    write_mesh_with(output, &mesh.to_obj(), precision)?;
+    let out = data.triangulate(method).map_err(crate::meshio::bad)?;
+    write_mesh_with(output, &out, precision)?;
     note_precision(target, precision);
+    note_lost(target, &out);
     Ok(())
+}
+
+/// Says on stderr what of `data` the target format could not hold.
+fn note_lost(target: Format, data: &ObjData) {
+    let lost = target.cannot_hold(data);
+    if !lost.is_empty() {
+        eprintln!(
+            "krpa: note: {} cannot hold {}; they are not written",
+            target.name().to_ascii_uppercase(),
+            lost.join(", ")
+        );
+    }
 }
 
 /// Arguments of `krpa render`.

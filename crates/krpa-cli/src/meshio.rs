@@ -92,7 +92,11 @@ impl Format {
     /// What of an [`ObjData`] the format cannot hold, for the note `convert` prints.
     pub fn cannot_hold(self, d: &ObjData) -> Vec<&'static str> {
         if self == Format::Ply {
-            return krpa_mesh::formats::ply_drops(d);
+            let mut lost = krpa_mesh::formats::ply_drops(d);
+            if !d.attributes.is_empty() {
+                lost.push("groups, objects, materials and smoothing groups");
+            }
+            return lost;
         }
         let mut lost = Vec::new();
         if self != Format::Obj && !d.tags.is_empty() {
@@ -108,6 +112,9 @@ impl Format {
         }
         if !d.vertex_colors.is_empty() {
             lost.push("vertex colours");
+        }
+        if self != Format::Obj && !d.attributes.is_empty() {
+            lost.push("groups, objects, materials and smoothing groups");
         }
         lost
     }

@@ -3,6 +3,7 @@
 use crate::error::MeshError;
 use crate::mesh::{BuildOptions, BuildReport, EdgeId, FaceId, SurfaceMesh, VertexId, build};
 use crate::obj::ObjData;
+use crate::ops::Triangulation;
 use crate::tags::{EdgeCrease, SubdivTags};
 
 /// Name of the half-edge attribute (`[f64; 2]`) holding per-corner texture coordinates.
@@ -221,5 +222,146 @@ impl SurfaceMesh {
             }
         }
         d
+    }
+}
+
+impl ObjData {
+    /// The soup with every polygon cut into triangles by the half-edge mesh
+    /// ([`SurfaceMesh::from_obj`], [`SurfaceMesh::triangulate`] by `method` on every face,
+    /// [`SurfaceMesh::to_obj`]), each triangle keeping what its polygon had: its group,
+    /// object, material and smoothing group ([`FaceAttributes::for_faces`]) and, at each
+    /// corner, the texture-coordinate and normal indices of the polygon's corner at the same
+    /// vertex (the `vt` and `vn` lists are kept as they are, so UV seams and shared normals
+    /// stay shared). Tags on existing edges and vertices are kept; new diagonals are smooth.
+    /// Triangles are listed in the mesh's face order: each polygon's first triangle where
+    /// the polygon was, the others after every original face. O(C log n) for C corners and
+    /// faces of at most n corners, beyond the triangulation itself.
+    ///
+    /// # Errors
+    /// Those of [`SurfaceMesh::from_obj`] and [`SurfaceMesh::triangulate`];
+    /// [`MeshError::InvalidElement`] (`what` = "texture coordinate" or "normal") for a
+    /// corner index past its list.
+    ///
+    /// [`FaceAttributes::for_faces`]: crate::obj::FaceAttributes::for_faces
+    ///
+    /// ```
+    /// use krpa_mesh::Triangulation;
+    /// let d = krpa_mesh::obj::parse_obj(
+    ///     "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n\
+    ///      usemtl red\nf 1/1 2/2 3/3 4/4\n",
+    /// )?;
+    /// let t = d.triangulate(Triangulation::Fan)?;
+    /// assert_eq!(t.face_sizes, [3, 3]);
+    /// assert_eq!(t.attributes.face_materials, [Some(0), Some(0)]);
+    /// // Each corner keeps the `vt` of its vertex.
+    /// let uv = t.face_texcoords.as_ref().unwrap();
+    /// assert!(t.face_vertices.iter().zip(uv).all(|(&v, &i)| v == i));
+    /// assert_eq!(t.texcoords, d.texcoords);
+    /// # Ok::<(), krpa_mesh::MeshError>(())
+    /// ```
+    pub fn triangulate(&self, method: Triangulation) -> Result<ObjData, MeshError> {
+        let (mut mesh, report) = SurfaceMesh::from_obj(self, BuildOptions::default())?;
+        let nf = self.face_sizes.len();
+        // The input face of every face id; faces are built in input order.
+        let mut source = vec![u32::MAX; mesh.face_capacity()];
+        for f in 0..nf {
+            for t in mesh.triangulate(FaceId(f as u32), method)? {
+                if let Some(s) = source.get_mut(t.idx()) {
+                    *s = f as u32;
+                } else {
+                    source.resize(t.idx() + 1, u32::MAX);
+                    source[t.idx()] = f as u32;
+                }
+            }
+        }
+        let mut out = mesh.to_obj();
+        // `to_obj` lists live faces and vertices in id order.
+        let sources: Vec<u32> = mesh
+            .faces()
+            .map(|f| source.get(f.idx()).copied().unwrap_or(u32::MAX))
+            .collect();
+        out.attributes = self.attributes.for_faces(&sources)?;
+        if self.face_texcoords.is_none() && self.face_normals.is_none() {
+            return Ok(out);
+        }
+        let nv = self.positions.len();
+        let original: Vec<u32> = mesh
+            .vertices()
+            .map(|v| {
+                if v.idx() < nv {
+                    v.0
+                } else {
+                    report.split_vertices[v.idx() - nv].1.0
+                }
+            })
+            .collect();
+        // Each input face's corners sorted by vertex, to find the corner at a vertex.
+        let mut first = Vec::with_capacity(nf + 1);
+        let mut at = 0usize;
+        for &n in &self.face_sizes {
+            first.push(at);
+            at += n as usize;
+        }
+        first.push(at);
+        let mut by_vertex: Vec<(u32, u32)> = self
+            .face_vertices
+            .iter()
+            .enumerate()
+            .map(|(c, &v)| (v, c as u32))
+            .collect();
+        for f in 0..nf {
+            by_vertex[first[f]..first[f + 1]].sort_unstable();
+        }
+        let mut corners = Vec::with_capacity(out.face_vertices.len());
+        let mut at = 0usize;
+        for (k, &n) in out.face_sizes.iter().enumerate() {
+            let s = sources[k] as usize;
+            let face = &by_vertex[first[s]..first[s + 1]];
+            for &v in &out.face_vertices[at..at + n as usize] {
+                let v = original[v as usize];
+                let i = face.binary_search_by_key(&v, |&(w, _)| w).map_err(|_| {
+                    MeshError::InvalidElement {
+                        what: "triangle corner",
+                        index: v,
+                    }
+                })?;
+                corners.push(face[i].1 as usize);
+            }
+            at += n as usize;
+        }
+        let pick = |idx: &Option<Vec<u32>>, len: usize, what: &'static str| {
+            idx.as_ref()
+                .map(|idx| {
+                    corners
+                        .iter()
+                        .map(|&c| {
+                            let i = idx[c];
+                            if (i as usize) < len {
+                                Ok(i)
+                            } else {
+                                Err(MeshError::InvalidElement { what, index: i })
+                            }
+                        })
+                        .collect::<Result<Vec<u32>, MeshError>>()
+                })
+                .transpose()
+        };
+        out.face_texcoords = pick(
+            &self.face_texcoords,
+            self.texcoords.len(),
+            "texture coordinate",
+        )?;
+        out.texcoords = if out.face_texcoords.is_some() {
+            self.texcoords.clone()
+        } else {
+            Vec::new()
+        };
+        out.face_normals = pick(&self.face_normals, self.normals.len(), "normal")?;
+        out.normals = if out.face_normals.is_some() {
+            self.normals.clone()
+        } else {
+            Vec::new()
+        };
+        Ok(out)
     }
 }
