@@ -41,7 +41,7 @@ use crate::{Primvar, SubdivError, TopologyDescriptor};
 ///
 /// # Errors
 /// [`SubdivError`] for faces that are not triangles, non-manifold or inconsistently oriented
-/// meshes, interior vertices of valence below 3, boundary mode none on an open mesh, or a
+/// meshes, interior vertices of valence below 3, or a
 /// point count that is not the vertex count (creases, corners and holes are taken: a hole
 /// is refined, its child faces left out of the output, as OpenSubdiv's);
 /// [`SubdivError::MemoryBudget`](crate::SubdivError::MemoryBudget) when a level would need more than

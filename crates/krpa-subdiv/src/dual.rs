@@ -37,9 +37,9 @@ use crate::{Primvar, SubdivError, TopologyDescriptor};
 /// # Errors
 /// [`SubdivError`] for non-manifold or inconsistently oriented meshes, faces of fewer than
 /// three vertices or repeating a vertex, interior vertices of valence 2 (which would give a
-/// face of two vertices; CGAL makes that 2-gon), hole tags, NaN or negative sharpness, or a
-/// point count that is not the
-/// vertex count;
+/// face of two vertices; CGAL makes that 2-gon), NaN or negative sharpness, or a point
+/// count that is not the vertex count (holes are taken: a hole is refined, the child faces
+/// overlapping it left out of the output; see the engine's dual split);
 /// [`SubdivError::MemoryBudget`](crate::SubdivError::MemoryBudget) when a level would need more than
 /// [`DEFAULT_MEMORY_BUDGET`](crate::DEFAULT_MEMORY_BUDGET) bytes of topology (or `levels`
 /// is so large that the levels' bookkeeping alone would), [`SubdivError::NonFinite`](crate::SubdivError::NonFinite) for a

@@ -253,13 +253,12 @@ pub enum SubdivError {
         /// The boundary vertex.
         vertex: u32,
     },
-    /// The descriptor carries holes (which the schemes beyond OpenSubdiv's do not have yet;
-    /// boundary mode none, which makes holes of the faces at a boundary, counts as holes)
-    /// or creases or corners of positive sharpness for a scheme without crease rules
-    /// ([`SchemeKind::supports_creases`](krpa_scheme::SchemeKind::supports_creases) false;
-    /// sharpness 0 is accepted: it is no crease).
+    /// The descriptor carries creases or corners of positive sharpness for a scheme without
+    /// crease rules ([`SchemeKind::supports_creases`](krpa_scheme::SchemeKind::supports_creases)
+    /// false; sharpness 0 is accepted: it is no crease). Every scheme takes holes and every
+    /// boundary mode.
     #[error(
-        "the {scheme} scheme does not take the mesh's tags (holes, boundary mode none, or creases and corners where it has no crease rules)"
+        "the {scheme} scheme does not take the mesh's tags (creases and corners where it has no crease rules)"
     )]
     TagsNotSupported {
         /// The scheme.

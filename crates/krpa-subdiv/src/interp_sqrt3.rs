@@ -34,8 +34,8 @@ use crate::{Primvar, SubdivError, TopologyDescriptor};
 ///
 /// # Errors
 /// The validation errors of [`sqrt3`](crate::sqrt3) (faces that are not triangles,
-/// non-manifold input, holes, boundary mode none, point count, non-finite points, the
-/// memory budget).
+/// non-manifold input, point count, non-finite points, the memory budget; holes are taken
+/// as by [`sqrt3`](crate::sqrt3)).
 ///
 /// ```
 /// use krpa_subdiv::{TopologyDescriptor, interpolating_sqrt3};

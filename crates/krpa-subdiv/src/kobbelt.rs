@@ -58,7 +58,7 @@ use crate::{Primvar, SubdivError, TopologyDescriptor};
 /// [`SubdivError::Extraordinary`](crate::SubdivError::Extraordinary) at an interior vertex
 /// of valence below 3, [`SubdivError::NotQuad`](crate::SubdivError::NotQuad) for other
 /// polygons, and the other [`SubdivError`]s for non-manifold or inconsistently oriented
-/// meshes, boundary mode none on an open mesh, or a point count that is not the vertex
+/// meshes, or a point count that is not the vertex
 /// count (creases, corners and holes are taken: a hole is refined, its child faces left
 /// out of the output, as OpenSubdiv's);
 /// [`SubdivError::MemoryBudget`](crate::SubdivError::MemoryBudget) when a level would need more than

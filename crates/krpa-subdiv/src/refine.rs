@@ -838,7 +838,7 @@ impl Refiner {
                 size,
                 offsets,
                 verts: f.verts,
-                holes: Vec::new(),
+                holes: f.holes,
                 rules: Vec::new(),
                 full: OnceLock::new(),
             }));
@@ -940,7 +940,10 @@ fn child_from_tail(input: &split::StepInput<'_>, t: &Tail) -> Level {
     };
     // The faces passed `check_faces` when they were made and carry no tags, so deriving
     // the level cannot fail (the default is never reached).
-    split::child_from_faces(input, &sizes, &t.verts, t.num_vertices).unwrap_or_default()
+    let mut level =
+        split::child_from_faces(input, &sizes, &t.verts, t.num_vertices).unwrap_or_default();
+    split::set_holes(&mut level, &t.holes);
+    level
 }
 
 impl Tail {

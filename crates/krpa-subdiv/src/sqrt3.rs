@@ -29,8 +29,9 @@ use crate::{Primvar, Refiner, SubdivError, TopologyDescriptor};
 ///
 /// # Errors
 /// [`SubdivError`] for faces that are not triangles, non-manifold or inconsistently
-/// oriented meshes, tags the scheme does not take, or a point count that is not the
-/// vertex count ([`SubdivError::PointCount`]);
+/// oriented meshes, or a point count that is not the vertex count
+/// ([`SubdivError::PointCount`]) (holes are taken: a hole is refined as if it were there,
+/// the child triangles overlapping it left out of the output);
 /// [`SubdivError::MemoryBudget`](crate::SubdivError::MemoryBudget) when a level would need more than
 /// [`DEFAULT_MEMORY_BUDGET`](crate::DEFAULT_MEMORY_BUDGET) bytes of topology (or `levels`
 /// is so large that the levels' bookkeeping alone would), [`SubdivError::NonFinite`](crate::SubdivError::NonFinite) for a

@@ -226,8 +226,8 @@ fn undefined_rules_are_typed_errors() {
     // Interpolating sqrt(3) takes creases now (its ternary four-point rule).
     let creased = tri.with_creases(&[[0, 1]], &[2.0]);
     assert!(Refiner::new(SchemeKind::InterpolatingSqrt3, Options::default(), &creased).is_ok());
-    // Boundary mode none makes holes of the faces at a boundary, which the newer schemes'
-    // weights do not skip: refused on an open mesh, accepted on a closed one.
+    // Boundary mode none makes holes of the faces at a boundary (OpenSubdiv's rule), which
+    // every scheme refines: the one face of an open mesh is a hole.
     let none = Options {
         boundary: krpa_scheme::BoundaryInterpolation::None,
         ..Options::default()
@@ -238,9 +238,11 @@ fn undefined_rules_are_typed_errors() {
         } else {
             &tri
         };
-        assert_eq!(
-            Refiner::new(k, none, open).unwrap_err(),
-            SubdivError::TagsNotSupported { scheme: k.name() },
+        let mut r = Refiner::new(k, none, open).unwrap();
+        r.refine_uniform(1).unwrap();
+        assert!(r.faces(0).is_hole(0), "{k:?}");
+        assert!(
+            (0..r.faces(1).len()).all(|f| r.faces(1).is_hole(f)),
             "{k:?}"
         );
     }
@@ -251,8 +253,8 @@ fn undefined_rules_are_typed_errors() {
     let fv = [0, 1, 2, 3, 0, 3, 4, 5, 0, 5, 6, 7];
     let d = TopologyDescriptor::new(8, &[4; 3], &fv);
     assert!(Refiner::new(SchemeKind::Kobbelt, Options::default(), &d).is_ok());
-    // Holes: taken on the quad and triangle splits (Kobbelt, butterfly), refused on the
-    // sqrt(3) and dual splits, whose child faces straddle parent faces.
+    // Holes: taken by every scheme (the sqrt(3) and dual splits flag the child faces that
+    // overlap a hole; tests/holes_own.rs).
     for k in SchemeKind::ALL.into_iter().filter(|k| !k.is_opensubdiv()) {
         let open = if k.required_face_size() == Some(4) {
             &quad
@@ -260,16 +262,7 @@ fn undefined_rules_are_typed_errors() {
             &tri
         };
         let holed = open.with_holes(&[0]);
-        let r = Refiner::new(k, Options::default(), &holed);
-        if matches!(k, SchemeKind::Kobbelt | SchemeKind::Butterfly) {
-            assert!(r.is_ok(), "{k:?}");
-        } else {
-            assert_eq!(
-                r.unwrap_err(),
-                SubdivError::TagsNotSupported { scheme: k.name() },
-                "{k:?}"
-            );
-        }
+        assert!(Refiner::new(k, Options::default(), &holed).is_ok(), "{k:?}");
     }
     // Every scheme's weights are on the engine: butterfly keeps the corners of one triangle
     // and puts each edge point at the four-point rule of the boundary polygon (the mean

@@ -210,11 +210,10 @@ fn errors_name_the_element() {
         sqrt3(&d, &[[0.0; 3]; 3], 1).unwrap_err(),
         SubdivError::RepeatedVertex { face: 0, vertex: 1 }
     );
+    // A hole is refined and its children left out: the one triangle leaves no face.
     let d = TopologyDescriptor::new(3, &[3], &[0, 1, 2]).with_holes(&[0]);
-    assert_eq!(
-        sqrt3(&d, &[[0.0; 3]; 3], 1).unwrap_err(),
-        SubdivError::TagsNotSupported { scheme: "sqrt3" }
-    );
+    let all = sqrt3(&d, &[[0.0; 3]; 3], 1).unwrap();
+    assert_eq!((all[1].points.len(), all[1].face_sizes.len()), (4, 0));
     // Two fans sharing vertex 0 (a bow tie).
     let d = TopologyDescriptor::new(5, &[3, 3], &[0, 1, 2, 0, 3, 4]);
     assert_eq!(

@@ -35,6 +35,14 @@
 //! decayed by one unit (OpenSubdiv's uniform rule), the piece at a vertex on the chain by
 //! the mean of its two edges; the corner's point keeps the corner's decayed sharpness.
 //! Boundary edges and vertices make no faces whatever their tags (CGAL's boundary).
+//! Holes are refined as OpenSubdiv refines them (every point as if the hole were there) and a
+//! child face is a hole when any parent face it overlaps is one ([`child_hole`]: a face's
+//! child its face, an edge's quad the edge's two faces, a vertex's face or sector face the
+//! faces of its ring or sector). Every dual point depends on one parent face (Doo-Sabin's
+//! corner points), edge (mid-edge points, Chaikin points) or vertex (a corner's point) alone,
+//! so on untagged meshes the faces a hole leaves are exactly those of the mesh without the
+//! hole face, refined with the boundary rule above: a hole is a boundary
+//! (`tests/holes_own.rs`).
 //! Child vertices when a step has crease edges or corners: the parent's corners (Doo-Sabin)
 //! or edges (mid-edge) in order, each giving its child vertex or vertices when first met,
 //! then the corner points in vertex order; without them the numbering above.
@@ -42,8 +50,8 @@
 use super::sqrt3::decayed;
 use super::sqrt3::{edge_corners, next_corner};
 use super::{
-    ChildFaces, ChildTags, StepInput, TopologySplit, child_faces, child_from_faces,
-    child_from_tagged_faces,
+    ChildFaces, ChildTags, StepInput, TopologySplit, child_faces, child_from_tagged_faces,
+    child_hole, set_holes,
 };
 use crate::level::{Level, range};
 use crate::{LevelEstimate, Refinement, SubdivError};
@@ -89,22 +97,26 @@ impl TopologySplit for DualSplit {
             .map(|f| range(&p.face_offsets, f).len() as u32)
             .collect();
         let mut fv: Vec<u32> = (0..p.num_face_vertices() as u32).collect();
+        let mut holes = Holes::new(p);
         for e in 0..p.num_edges() {
             if let (f0, h, Some((f1, t))) = edge_corners(p, e) {
                 let (nh, nt) = (next_corner(p, f0, h), next_corner(p, f1, t));
                 fv.extend_from_slice(&[h as u32, nt as u32, t as u32, nh as u32]);
                 sizes.push(4); // not a weight: a quad
+                holes.push(p, [f0, f1]);
             }
         }
         for v in interior_vertices(p) {
             low_valence(input, v)?;
             let n = ring(p, v, |c| c as u32, &mut fv);
             sizes.push(n as u32);
+            holes.push_vertex(p, v);
         }
         Ok(Some(ChildFaces {
             num_vertices: p.num_face_vertices(),
             sizes,
             verts: fv,
+            holes: holes.0,
         }))
     }
     /// A face's child takes the face; an edge's quad the edge's first face, a vertex's
@@ -154,15 +166,18 @@ impl TopologySplit for MidEdgeSplit {
             .map(|f| range(&p.face_offsets, f).len() as u32)
             .collect();
         let mut fv: Vec<u32> = p.face_edges.clone();
+        let mut holes = Holes::new(p);
         for v in interior_vertices(p) {
             low_valence(input, v)?;
             let n = ring(p, v, |c| p.face_edges[c], &mut fv);
             sizes.push(n as u32);
+            holes.push_vertex(p, v);
         }
         Ok(Some(ChildFaces {
             num_vertices: p.num_edges(),
             sizes,
             verts: fv,
+            holes: holes.0,
         }))
     }
     /// A face's child takes the face, a vertex's face the vertex's lowest-numbered face.
@@ -173,6 +188,35 @@ impl TopologySplit for MidEdgeSplit {
         let faces = (0..p.num_faces() as u32).chain(lowest_faces(p));
         for (o, f) in out.iter_mut().zip(faces) {
             *o = f;
+        }
+    }
+}
+
+/// The hole flags of a dual step's child faces ([`child_hole`]: a face's child lies in
+/// the face, an edge's quad overlaps the edge's two faces, a vertex's face (or a sector's)
+/// the vertex's faces (the sector's)); empty, and left so, when the parent has no hole.
+struct Holes(Vec<bool>);
+
+impl Holes {
+    /// The flags of the face children, when `p` has holes.
+    fn new(p: &Level) -> Self {
+        Holes(if p.face_holes.contains(&true) {
+            p.face_holes.clone()
+        } else {
+            Vec::new()
+        })
+    }
+    /// Adds a child face overlapping the parent faces `faces`.
+    fn push(&mut self, p: &Level, faces: impl IntoIterator<Item = usize>) {
+        if !self.0.is_empty() {
+            self.0.push(child_hole(p, faces));
+        }
+    }
+    /// Adds the face of interior vertex `v`.
+    fn push_vertex(&mut self, p: &Level, v: usize) {
+        if !self.0.is_empty() {
+            let h = child_hole(p, p.vertex_faces(v).iter().map(|&f| f as usize));
+            self.0.push(h);
         }
     }
 }
@@ -471,6 +515,9 @@ struct Collect {
     sizes: Vec<u32>,
     verts: Vec<u32>,
     parents: Vec<u32>,
+    /// Per face whether it is a hole (only when the parent has holes).
+    holes: Vec<bool>,
+    holed: bool,
     scratch: Vec<u32>,
 }
 
@@ -478,7 +525,7 @@ impl Collect {
     /// Adds the polygon `poly` (consecutive repeats already removed but for the wrap) when
     /// it has at least three vertices, none twice; else drops it (a degenerate face whose
     /// edges pair up with each other).
-    fn polygon(&mut self, poly: &mut Vec<u32>, parent: u32) {
+    fn polygon(&mut self, poly: &mut Vec<u32>, parent: u32, hole: bool) {
         while poly.len() > 1 && poly.first() == poly.last() {
             poly.pop();
         }
@@ -494,6 +541,9 @@ impl Collect {
         self.verts.extend_from_slice(poly);
         self.sizes.push(poly.len() as u32);
         self.parents.push(parent);
+        if self.holed {
+            self.holes.push(hole);
+        }
     }
 }
 
@@ -506,10 +556,13 @@ fn creased_faces(
 ) -> Result<(ChildFaces, ChildTags, Vec<u32>), SubdivError> {
     let plan = Plan::new(p, scheme);
     let ds = scheme == SchemeKind::DooSabin;
+    let holed = p.face_holes.contains(&true);
     let mut out = Collect {
         sizes: Vec::new(),
         verts: Vec::new(),
         parents: Vec::new(),
+        holes: Vec::new(),
+        holed,
         scratch: Vec::new(),
     };
     let mut poly: Vec<u32> = Vec::new();
@@ -527,7 +580,7 @@ fn creased_faces(
                 push_new(&mut poly, plan.at(p, e, w));
             }
         }
-        out.polygon(&mut poly, f as u32);
+        out.polygon(&mut poly, f as u32, p.face_holes[f]);
     }
     // Doo-Sabin: the quad of every interior edge, where it does not degenerate.
     if ds {
@@ -543,7 +596,7 @@ fn creased_faces(
                 ] {
                     push_new(&mut poly, x);
                 }
-                out.polygon(&mut poly, f0 as u32);
+                out.polygon(&mut poly, f0 as u32, child_hole(p, [f0, f1]));
             }
         }
     }
@@ -580,10 +633,13 @@ fn creased_faces(
             .collect();
         let apex = plan.vertex_point[v];
         let vv = v as u32;
+        // The faces of ring positions `k0..k1` (modulo `n`) overlap those faces.
+        let overlaps =
+            |k0: usize, k1: usize| holed && child_hole(p, (k0..k1).map(|k| faces[k % n] as usize));
         if apex == NONE && sharp.len() < 2 {
             poly.clear();
             (0..n).for_each(|k| points(k, &mut poly));
-            out.polygon(&mut poly, lowest);
+            out.polygon(&mut poly, lowest, overlaps(0, n));
             continue;
         }
         // Sectors, each from a crease edge to the next (one sector round the whole ring
@@ -613,16 +669,17 @@ fn creased_faces(
                 let first = sector[0];
                 push_new(&mut sector, first);
             }
+            let hole = overlaps(k0, k1);
             if apex == NONE {
-                out.polygon(&mut sector, lowest);
+                out.polygon(&mut sector, lowest, hole);
             } else if ds {
                 push_new(&mut sector, apex);
-                out.polygon(&mut sector, lowest);
+                out.polygon(&mut sector, lowest, hole);
             } else {
                 for w in sector.windows(2) {
                     poly.clear();
                     poly.extend_from_slice(&[w[0], w[1], apex]);
-                    out.polygon(&mut poly, lowest);
+                    out.polygon(&mut poly, lowest, hole);
                 }
             }
         }
@@ -646,10 +703,12 @@ fn creased_faces(
             tags.crease(a, b, decayed(p.edge_sharpness[e]));
         }
     }
+    tags.holes = out.holes;
     let faces = ChildFaces {
         num_vertices: plan.points.len(),
         sizes: out.sizes,
         verts: out.verts,
+        holes: Vec::new(),
     };
     Ok((faces, tags, out.parents))
 }
@@ -665,7 +724,15 @@ fn creased_or_plain(
         return child_from_tagged_faces(input, &f.sizes, &f.verts, f.num_vertices, &tags);
     }
     let f = child_faces(split, input)?;
-    child_from_faces(input, &f.sizes, &f.verts, f.num_vertices)
+    let mut level = child_from_tagged_faces(
+        input,
+        &f.sizes,
+        &f.verts,
+        f.num_vertices,
+        &ChildTags::default(),
+    )?;
+    set_holes(&mut level, &f.holes);
+    Ok(level)
 }
 
 /// [`TopologySplit::parent_faces`] of a creased dual step.

@@ -29,7 +29,7 @@ use crate::level::{Level, OrientBuffers, range};
 use crate::par::join;
 use crate::sharpness::subdivide_sharpness;
 use crate::{LevelEstimate, Refinement, SubdivError, TopologyDescriptor};
-use krpa_scheme::{Crease, Options, Rule, SchemeKind, Split};
+use krpa_scheme::{BoundaryInterpolation, Crease, Options, Rule, SchemeKind, Split};
 
 /// What a split needs besides the parent level: the step's maps, the child counts, the
 /// scheme and its options.
@@ -158,6 +158,7 @@ pub(crate) fn child_faces(
         num_vertices: 0,
         sizes: Vec::new(),
         verts: Vec::new(),
+        holes: Vec::new(),
     }))
 }
 
@@ -169,6 +170,24 @@ pub(crate) struct ChildFaces {
     pub(crate) sizes: Vec<u32>,
     /// Face-vertex indices, face after face.
     pub(crate) verts: Vec<u32>,
+    /// Per child face whether it is a hole ([`child_hole`]); empty when none is.
+    pub(crate) holes: Vec<bool>,
+}
+
+/// The hole rule of the splits whose child faces straddle parent faces (sqrt(3), the dual
+/// splits): a child face is a hole when any parent face its region overlaps is one (`holes`
+/// of the parent faces it overlaps). OpenSubdiv's rule for the quad and triangle splits,
+/// where every child lies in one parent and inherits its tag, is the case of one parent.
+#[inline]
+pub(crate) fn child_hole(p: &Level, overlapped: impl IntoIterator<Item = usize>) -> bool {
+    overlapped.into_iter().any(|f| p.face_holes[f])
+}
+
+/// Sets the hole flags of a level derived from a split's faces (`holes` empty: none).
+pub(crate) fn set_holes(level: &mut Level, holes: &[bool]) {
+    if holes.len() == level.face_holes.len() {
+        level.face_holes.copy_from_slice(holes);
+    }
 }
 
 /// The child level of a split that writes only its faces: the relations, boundary tags and
@@ -197,6 +216,8 @@ pub(crate) struct ChildTags {
     pub(crate) crease_sharpness: Vec<f32>,
     pub(crate) corners: Vec<u32>,
     pub(crate) corner_sharpness: Vec<f32>,
+    /// Per child face whether it is a hole ([`child_hole`]); empty when none is.
+    pub(crate) holes: Vec<bool>,
 }
 
 impl ChildTags {
@@ -216,8 +237,11 @@ impl ChildTags {
     }
 }
 
-/// [`child_from_faces`] with the creases and corners of `tags` applied to the child (as a
-/// base level's tags are: by binary search on the sorted edges, O(n log n)).
+/// [`child_from_faces`] with the creases, corners and holes of `tags` applied to the child
+/// (as a base level's tags are: by binary search on the sorted edges, O(n log n)). Holes
+/// come from the parent alone: boundary mode none made its holes at the base level (as
+/// OpenSubdiv's factory does), so the child is derived as under edge-only (both sharpen
+/// every boundary edge alike) and takes the split's hole flags.
 pub(crate) fn child_from_tagged_faces(
     input: &StepInput<'_>,
     face_sizes: &[u32],
@@ -228,7 +252,12 @@ pub(crate) fn child_from_tagged_faces(
     let d = TopologyDescriptor::new(num_vertices, face_sizes, face_vertices)
         .with_creases(&tags.creases, &tags.crease_sharpness)
         .with_corners(&tags.corners, &tags.corner_sharpness);
-    let (level, _) = Level::from_descriptor(input.scheme, &input.options, &d)?;
+    let mut options = input.options;
+    if options.boundary == BoundaryInterpolation::None {
+        options.boundary = BoundaryInterpolation::EdgeOnly;
+    }
+    let (mut level, _) = Level::from_descriptor(input.scheme, &options, &d)?;
+    set_holes(&mut level, &tags.holes);
     Ok(level)
 }
 
@@ -425,9 +454,8 @@ pub(crate) fn half_of(p: &Level, r: &Refinement, e: usize, v: u32) -> u32 {
 }
 
 /// Checks that the rules of `scheme` are defined on base level `p` of descriptor `d`: for
-/// the schemes beyond OpenSubdiv's, no holes except on the quad and triangle splits
-/// (Kobbelt, butterfly), no boundary mode none on an open mesh and, unless the scheme
-/// [`supports_creases`](SchemeKind::supports_creases), no positive sharpness
+/// the schemes beyond OpenSubdiv's (whose holes and boundary modes are all defined), unless
+/// the scheme [`supports_creases`](SchemeKind::supports_creases), no positive sharpness
 /// ([`SubdivError::TagsNotSupported`]), no vertex twice in a face, every edge in at most two
 /// faces of opposite directions, one fan per vertex (the mid-edge split makes pinched
 /// boundary vertices, which it accepts), interior valence at least 3 where the rule needs a
@@ -449,25 +477,10 @@ pub(crate) fn check_defined(
         .iter()
         .chain(d.corner_sharpness)
         .any(|&s| s > 0.0);
-    // Hole tags: on the quad and triangle splits (Kobbelt, butterfly) every child face lies
-    // in one parent face, so a hole is refined as OpenSubdiv refines it (its points by the
-    // rules as if it were there, its child faces flagged holes and not emitted). The sqrt(3)
-    // split's flipped-edge triangles and the dual splits' edge and vertex faces straddle
-    // several parent faces, so a hole's region is no union of child faces: refused.
-    let holes_defined = matches!(scheme.split(), Split::ToQuads | Split::ToTriangles);
-    let mut tagged = vec![false; p.num_faces()];
-    for &f in d.holes {
-        if let Some(t) = tagged.get_mut(f as usize) {
-            *t = true;
-        }
-    }
-    // Boundary mode none makes the faces at the boundary holes (`Level`'s tags), which these
-    // schemes' rules do not have (they refine every boundary as edge-only does): refused.
-    let boundary_none = p.face_holes.iter().zip(&tagged).any(|(&h, &t)| h && !t);
-    if (sharp && !scheme.supports_creases())
-        || (!d.holes.is_empty() && !holes_defined)
-        || boundary_none
-    {
+    // Holes (tagged, or made by boundary mode none at the faces of a boundary) are refined
+    // as OpenSubdiv refines them: every point by the rules as if the hole were there, the
+    // child faces flagged as holes by the split (`child_hole`) and not emitted.
+    if sharp && !scheme.supports_creases() {
         return Err(SubdivError::TagsNotSupported {
             scheme: scheme.name(),
         });

@@ -20,8 +20,17 @@
 //! crease step pairs, as OpenSubdiv's counts steps; vertex sharpness decays in the even
 //! steps too. An edge of sharpness below 1 is flipped as a smooth edge (its vertices blend
 //! the rules; see `split/weights.rs`).
+//!
+//! Holes (tagged, or the faces at a boundary under boundary mode none) are refined as
+//! OpenSubdiv refines them (`Vtr::Refinement`: a hole's children are computed as if it were
+//! there and inherit its tag; `Far::TopologyRefiner` documents holes as faces "refined but
+//! not rendered"), so every point is the unholed refinement's. A flipped edge's two
+//! triangles straddle the edge's faces: a child triangle is a hole when any face it overlaps
+//! is one ([`child_hole`]), a kept or trisected face's triangle when its face is. So a hole
+//! covers at least its face and grows by at most one child ring per step (a face's new
+//! vertex is only in holes); the non-hole faces never reach into a hole face.
 
-use super::{ChildFaces, ChildTags, StepInput, TopologySplit, child_from_tagged_faces};
+use super::{ChildFaces, ChildTags, StepInput, TopologySplit, child_from_tagged_faces, child_hole};
 use crate::level::{Level, range};
 use crate::{LevelEstimate, Refinement, SubdivError};
 use krpa_scheme::{Crease, Options, Rule};
@@ -51,12 +60,13 @@ impl TopologySplit for Sqrt3Split {
         if p.edge_sharpness.iter().any(|&s| s > 0.0) || p.vert_sharpness.iter().any(|&s| s > 0.0) {
             return Ok(None);
         }
-        let (nv, fv, _) = faces(p, input.refinement.trisects())?;
+        let (nv, fv, tags) = faces(p, input.refinement.trisects())?;
         let sizes = vec![3u32; fv.len() / 3]; // not a weight: triangles
         Ok(Some(ChildFaces {
             num_vertices: nv,
             sizes,
             verts: fv,
+            holes: tags.holes,
         }))
     }
     /// The closed, untagged, manifold case by index arithmetic ([`closed_child`]).
@@ -222,6 +232,15 @@ fn faces(p: &Level, trisect: bool) -> Result<(usize, Vec<u32>, ChildTags), Subdi
         }
     };
     let mut fv = Vec::with_capacity(9 * nf);
+    // Hole flags (`child_hole`): a kept or trisected face's triangle lies in its face, a
+    // flipped edge's two triangles overlap both faces of the edge.
+    let holed = p.face_holes.contains(&true);
+    let mut holes = Vec::new();
+    let mut hole = |overlapped: &[usize]| {
+        if holed {
+            holes.push(child_hole(p, overlapped.iter().copied()));
+        }
+    };
     for e in 0..ne {
         let (f0, c0, other) = edge_corners(p, e);
         let (a, b) = (p.face_verts[c0], p.face_verts[next_corner(p, f0, c0)]);
@@ -230,8 +249,10 @@ fn faces(p: &Level, trisect: bool) -> Result<(usize, Vec<u32>, ChildTags), Subdi
             if !trisect {
                 // Kept: a triangle on each side, the sharpness unchanged.
                 fv.extend_from_slice(&[a, b, apex(f0, c0)]);
+                hole(&[f0]);
                 if let Some((f1, c1)) = other {
                     fv.extend_from_slice(&[b, a, apex(f1, c1)]);
+                    hole(&[f1]);
                     tags.crease(a, b, s);
                 }
             } else if other.is_some() {
@@ -247,14 +268,18 @@ fn faces(p: &Level, trisect: bool) -> Result<(usize, Vec<u32>, ChildTags), Subdi
         if let Some((f1, c1)) = other {
             let (pf, pg) = (apex(f0, c0), apex(f1, c1));
             fv.extend_from_slice(&[a, pg, pf, b, pf, pg]);
+            hole(&[f0, f1]);
+            hole(&[f0, f1]);
         }
     }
     for f in 0..nf {
         if bc[f] != none {
             let c = p.face_verts[next_corner(p, f, next_corner(p, f, bc[f]))];
             fv.extend_from_slice(&[first_new[f], second_new[f], c]);
+            hole(&[f]);
         }
     }
+    tags.holes = holes;
     for v in 0..nv {
         let s = p.vert_sharpness[v];
         tags.corner(v as u32, if trisect { decayed(s) } else { s });
