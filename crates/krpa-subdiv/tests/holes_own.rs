@@ -402,3 +402,59 @@ fn holes_on_two_threads() {
         }
     }
 }
+
+/// Boundary mode edge-and-corner makes the vertices of one face sharp corners (OpenSubdiv's
+/// `VTX_BOUNDARY_EDGE_AND_CORNER`): sqrt(3) keeps them fixed at every level (its corner
+/// rule), and the points differ from edge-only's for sqrt(3), interpolating sqrt(3) and
+/// butterfly, whose boundary curves end there. Kobbelt's boundary rule already ends its
+/// grid lines at the corners of the net, and Doo-Sabin and mid-edge make no boundary faces
+/// (CGAL's and OpenMesh's boundary), so for those three the mode equals edge-only, bit for
+/// bit.
+#[test]
+fn edge_and_corner_keeps_the_corners_of_one_face() {
+    let corner = Options {
+        boundary: BoundaryInterpolation::EdgeAndCorner,
+        ..Options::default()
+    };
+    let quads = strategies_free_grid(false);
+    let tris = strategies_free_grid(true);
+    for k in SchemeKind::ALL.into_iter().filter(|k| !k.is_opensubdiv()) {
+        let s = if k.required_face_size() == Some(3) {
+            &tris
+        } else {
+            &quads
+        };
+        let (_, a) = run(k, Options::default(), s, &[], 3).unwrap();
+        let (_, b) = run(k, corner, s, &[], 3).unwrap();
+        let corners: Vec<usize> = (0..s.num_vertices())
+            .filter(|&v| s.faces().filter(|f| f.contains(&(v as u32))).count() == 1)
+            .collect();
+        assert!(!corners.is_empty());
+        match k {
+            SchemeKind::DooSabin | SchemeKind::MidEdge | SchemeKind::Kobbelt => {
+                assert_eq!(a, b, "{k:?}: edge-and-corner equals edge-only")
+            }
+            _ => {
+                assert_ne!(a, b, "{k:?}: the corners change the boundary");
+                for l in 0..=3 {
+                    for &v in &corners {
+                        assert_eq!(b[l][v], s.positions[v], "{k:?} level {l}: corner {v}");
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// A jittered 4 x 3 grid (triangulated with `tris`), so no symmetry hides a rule.
+fn strategies_free_grid(tris: bool) -> MeshSoup {
+    let g = if tris {
+        krpa_testkit::shapes::tri_grid(4, 3)
+    } else {
+        krpa_testkit::shapes::grid(4, 3)
+    };
+    g.map_positions(|p| {
+        let h = (p[0] * 12.9898 + p[1] * 78.233).sin() * 0.05;
+        [p[0] + h, p[1] - h, p[2] + 2.0 * h]
+    })
+}

@@ -8,7 +8,7 @@
 //! edges' vertices, counter-clockwise). Boundary edges and vertices make no faces.
 //! Parent faces (for per-face data): a face's child face takes the face, an edge's quad the
 //! edge's first face (lowest face, then local index), a vertex's face the vertex's
-//! lowest-numbered face.
+//! lowest-numbered face (a sector's face the sector's).
 //!
 //! Creases (Chaikin's quadratic B-spline rule, the dual schemes' curve rule; Nasri 1987
 //! treats Doo-Sabin's boundaries and creases as corner-cutting curves, see
@@ -670,6 +670,8 @@ fn creased_faces(
                 push_new(&mut sector, first);
             }
             let hole = overlaps(k0, k1);
+            // A sector's face takes the sector's lowest face (one it overlaps).
+            let lowest = (k0..k1).map(|k| faces[k % n]).min().unwrap_or(lowest);
             if apex == NONE {
                 out.polygon(&mut sector, lowest, hole);
             } else if ds {
