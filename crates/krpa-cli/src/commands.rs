@@ -93,17 +93,6 @@ pub fn subdivide(a: &SubdivideArgs) -> Result<(), CliError> {
                 a.scheme.name()
             )));
         }
-        if !own.kind().supports_creases() && (a.boundary.is_some() || a.creasing.is_some()) {
-            crate::warn(format!(
-                "--boundary and --creasing apply to catmull-clark, loop and bilinear; {} has its own boundary rule and {}",
-                a.scheme.name(),
-                if own.kind().supports_creases() {
-                    "decays creases uniformly"
-                } else {
-                    "no creases"
-                }
-            ));
-        }
         let (pool, threads) = pool(a.threads)?;
         let b = bar(large, 0, "{spinner} subdividing {elapsed}");
         // Checks, warnings and starting the workers count as building.
@@ -112,7 +101,6 @@ pub fn subdivide(a: &SubdivideArgs) -> Result<(), CliError> {
             own::subdivide(
                 &data,
                 &name,
-                a.scheme,
                 own,
                 a.levels,
                 a.memory_budget,
@@ -398,7 +386,6 @@ pub fn render(a: &RenderArgs) -> Result<(), CliError> {
         data = own::subdivide(
             &data,
             &name,
-            s,
             own,
             levels,
             krpa_subdiv::DEFAULT_MEMORY_BUDGET,

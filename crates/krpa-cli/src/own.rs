@@ -1,16 +1,13 @@
 //! The six schemes beyond OpenSubdiv's (sqrt(3), Doo-Sabin, modified butterfly, mid-edge,
 //! Kobbelt, interpolating sqrt(3)), refined by krpa-subdiv's engine (`Refiner` and
-//! `PrimvarRefiner`, in parallel on the `--threads` pool): creases and corners for sqrt(3),
-//! butterfly, kobbelt, Doo-Sabin, mid-edge and interpolating sqrt(3) (the schemes whose
-//! `SchemeKind::supports_creases`), no holes or
-//! boundary modes beyond edge-only; limit positions (the library's) for the primal schemes,
-//! not for the dual ones.
+//! `PrimvarRefiner`, in parallel on the `--threads` pool): creases, corners, holes and the
+//! three boundary modes for all six (krpa-subdiv's rules); limit positions (the library's)
+//! for the primal schemes, not for the dual ones.
 
 use std::time::Instant;
 
 use krpa_mesh::obj::ObjData;
 use krpa_mesh::tags::SubdivTags;
-use krpa_scheme::{BoundaryInterpolation, Options};
 
 use crate::engine::{Job, Subdivided};
 use crate::{Boundary, CliError, Creasing, Scheme};
@@ -71,32 +68,30 @@ fn nanos(t: Instant) -> u64 {
     u64::try_from(t.elapsed().as_nanos()).unwrap_or(u64::MAX)
 }
 
-/// Refines `data` (named `name`) `levels` times with `scheme`. For the schemes with crease
-/// rules ([`SchemeKind::supports_creases`](krpa_scheme::SchemeKind::supports_creases):
-/// sqrt3, butterfly, kobbelt, doo-sabin and mid-edge) the file's crease and corner tags and its crease method go
-/// to the refiner (`flags`, `--boundary` and `--creasing`, over the file's tags; boundary
-/// mode `none` is not built for them and falls back to edge-only with a warning), and the
-/// result carries the decayed tags; the other schemes ignore creases and corners with a
-/// warning on stderr. Hole tags are bad input, since refining the hole faces would change
-/// the surface. Groups and materials go to every child face from its base face; vertex
-/// colours are refined by the scheme's vertex rules (and left at the last level by
-/// `--limit`); normals are dropped with a warning. The run is
-/// [`crate::engine::subdivide`]'s (its memory guard from `Refiner::estimate`, its phases),
-/// with the library's limit positions of the last level with `limit`
-/// (`PrimvarRefiner::limit`).
+/// Refines `data` (named `name`) `levels` times with `scheme`: the file's crease, corner
+/// and hole tags, its boundary mode and crease method (`flags`, `--boundary` and
+/// `--creasing`, over the file's tags) go to the refiner, every scheme taking all of them
+/// (krpa-subdiv's rules; boundary mode none makes holes of the faces at the boundary, as
+/// OpenSubdiv does), and the result carries the decayed creases and corners, the hole faces
+/// and the boundary and crease-method tags, as for the OpenSubdiv schemes. Hole faces are
+/// refined as if they were there and their child faces stay, tagged holes (for the sqrt(3)
+/// and dual splits, whose child faces straddle parent faces, every child face that overlaps
+/// a hole). Groups and materials go to every child face from its base face; vertex colours
+/// are refined by the scheme's vertex rules (and left at the last level by `--limit`);
+/// normals are dropped with a warning. The run is [`crate::engine::subdivide`]'s (its
+/// memory guard from `Refiner::estimate`, its phases), with the library's limit positions
+/// of the last level with `limit` (`PrimvarRefiner::limit`).
 ///
 /// # Errors
 /// Bad input (exit 3) for a mesh the scheme rejects (non-triangles for sqrt3 and butterfly,
-/// non-quads and interior vertices of
-/// valence below 3 for kobbelt, non-manifold meshes, interior vertices of valence 2 for the
-/// dual schemes, holes), for a run whose estimated memory passes `budget`, and with
-/// `limit` for a vertex without a limit rule (sqrt(3): an interior vertex of a boundary
-/// face when the last level is odd).
+/// non-quads and interior vertices of valence below 3 for kobbelt, non-manifold meshes,
+/// interior vertices of valence 2 for the dual schemes), for a run whose estimated memory
+/// passes `budget`, and with `limit` for a vertex without a limit rule (sqrt(3): an interior
+/// vertex of a boundary face when the last level is odd).
 #[allow(clippy::too_many_arguments)]
 pub fn subdivide(
     data: &ObjData,
     name: &str,
-    scheme: Scheme,
     own: Own,
     levels: u32,
     budget: usize,
@@ -106,46 +101,19 @@ pub fn subdivide(
 ) -> Result<Subdivided, CliError> {
     let t = Instant::now();
     let tags = &data.tags;
-    if !tags.holes.is_empty() {
-        return Err(CliError::BadInput(format!(
-            "{name}: the mesh has hole tags, but the {} scheme has no holes",
-            scheme.name()
-        )));
-    }
-    let creases = own.kind().supports_creases();
-    if !creases && (!tags.creases.is_empty() || !tags.corners.is_empty()) {
-        crate::warn(format!(
-            "{name}: the {} scheme has no creases or corners; the file's crease and corner tags are ignored",
-            scheme.name()
-        ));
-    }
-    let mut options = Options::default();
-    if creases {
-        options = crate::engine::options(tags, flags.0, flags.1);
-        if options.boundary == BoundaryInterpolation::None {
-            crate::warn(format!(
-                "{name}: boundary mode none is not built for the {} scheme; edge-only is used",
-                scheme.name()
-            ));
-            options.boundary = BoundaryInterpolation::EdgeOnly;
-        }
-    }
-    // The engine on the mesh with its creases and corners where the scheme has them, else
-    // without tags: positions as they are.
+    let options = crate::engine::options(tags, flags.0, flags.1);
+    // The engine on the mesh with its creases, corners and holes: positions as they are.
     let plain = ObjData {
         positions: data.positions.clone(),
         face_sizes: data.face_sizes.clone(),
         face_vertices: data.face_vertices.clone(),
         attributes: data.attributes.clone(),
         vertex_colors: data.vertex_colors.clone(),
-        tags: if creases {
-            SubdivTags {
-                creases: tags.creases.clone(),
-                corners: tags.corners.clone(),
-                ..Default::default()
-            }
-        } else {
-            Default::default()
+        tags: SubdivTags {
+            creases: tags.creases.clone(),
+            corners: tags.corners.clone(),
+            holes: tags.holes.clone(),
+            ..Default::default()
         },
         ..Default::default()
     };
@@ -164,17 +132,6 @@ pub fn subdivide(
         ));
     }
     r.times.build = r.times.build.saturating_add(setup);
-    // The result has its creases and corners with their decayed sharpness (the schemes
-    // with crease rules) and no other tags.
-    r.data.tags = if creases {
-        SubdivTags {
-            creases: std::mem::take(&mut r.data.tags.creases),
-            corners: std::mem::take(&mut r.data.tags.corners),
-            ..Default::default()
-        }
-    } else {
-        SubdivTags::default()
-    };
     Ok(r)
 }
 
@@ -204,8 +161,7 @@ mod tests {
             (Scheme::InterpolatingSqrt3, 12),
         ] {
             let own = own(s).unwrap();
-            let r =
-                subdivide(&data, "t", s, own, 1, usize::MAX, true, false, (None, None)).unwrap();
+            let r = subdivide(&data, "t", own, 1, usize::MAX, true, false, (None, None)).unwrap();
             assert_eq!(r.output.faces, faces, "{s:?}");
             assert_eq!(r.input.edges, 6);
         }

@@ -85,7 +85,8 @@ fn takes_tags(scheme: &str, kind: SchemeKind, shapes: &[&str], levels: usize) {
             .filter(|&e| lv.edge_sharpness(e) > 0.0 && !lv.is_edge_boundary(e))
             .count();
         assert_eq!(got.tags.creases.len(), sharp, "{shape}");
-        assert!(got.tags.interpolate_boundary.is_none(), "{shape}");
+        // The boundary mode goes with the result, as for the OpenSubdiv schemes.
+        assert!(got.tags.interpolate_boundary.is_some(), "{shape}");
     }
 }
 

@@ -402,8 +402,8 @@ fn output_is_the_same_with_and_without_the_full_last_level() {
 fn warnings_follow_the_error_of_a_failing_run() {
     let dir = tempfile::tempdir().expect("tempdir");
     let o = out(dir.path(), "o.obj");
-    // --boundary (ignored with a warning by sqrt3) on quads (which sqrt3 rejects); the
-    // crease tags are sqrt3's now, so they raise no warning.
+    // --loop-weights (ignored with a warning by sqrt3) on quads (which sqrt3 rejects); the
+    // crease tags and the boundary mode are sqrt3's now, so they raise no warning.
     let quads = shape("catmark_cube_creases0");
     let r = krpa(&[
         "subdivide",
@@ -413,6 +413,8 @@ fn warnings_follow_the_error_of_a_failing_run() {
         "1",
         "--boundary",
         "none",
+        "--loop-weights",
+        "warren",
         &quads,
         "-o",
         &o,
@@ -425,10 +427,9 @@ fn warnings_follow_the_error_of_a_failing_run() {
         lines[0].starts_with("krpa: ") && lines[0].contains("needs triangles"),
         "{e}"
     );
-    // sqrt3 takes creases but not boundary mode none: it falls back to edge-only.
+    // sqrt3 takes creases and boundary mode none: the only warning is --loop-weights'.
     assert!(
-        lines[1].starts_with("krpa: warning: ")
-            && lines[1].contains("boundary mode none is not built"),
+        lines[1].starts_with("krpa: warning: ") && lines[1].contains("--loop-weights"),
         "{e}"
     );
     // Over the budget: the error, then the warning.

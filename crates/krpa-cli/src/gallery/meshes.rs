@@ -393,7 +393,6 @@ fn refined_own(d: &ObjData, scheme: crate::Scheme, levels: u32) -> Result<ObjDat
     crate::own::subdivide(
         d,
         "figure",
-        scheme,
         own,
         levels,
         krpa_subdiv::DEFAULT_MEMORY_BUDGET,
