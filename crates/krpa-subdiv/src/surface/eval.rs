@@ -507,19 +507,35 @@ impl LimitSurface {
         r.refine_uniform(1)?;
         let pts = PrimvarRefiner::new(&r).interpolate(1, &local.points)?;
         let start = corner_offset(&r, local.face);
-        let first = subs.start;
-        for sub in subs {
+        let m = samples.len();
+        let mut next = Vec::new();
+        // Every sub-face enters the hierarchy, with or without samples, so that its shape
+        // (and so every value) does not depend on which sub-faces are asked for.
+        for sub in 0..self.num_subfaces(face) {
             let (child, rotation) = corner_child(&r, local.face, start, sub)?;
-            let next = Piece {
+            let child = Piece {
                 face: child,
                 rotation,
                 jac: [[1.0, 0.0], [0.0, 1.0]],
             };
-            let m = samples.len();
-            let block = &mut out[(sub - first) * m..(sub - first + 1) * m];
-            eval_child(&self.bases, &r, &pts, next, samples, block, 1)?;
+            let mine = if subs.contains(&sub) {
+                let first = (sub - subs.start) * m;
+                samples.iter().map(|&(n, s, t)| (first + n, s, t)).collect()
+            } else {
+                Vec::new()
+            };
+            place_child(
+                &self.bases,
+                r.level(1),
+                &pts,
+                child,
+                mine,
+                out,
+                1,
+                &mut next,
+            );
         }
-        Ok(())
+        refine_pending(&self.bases, r, pts, next, out, 1)
     }
 
     /// The limit surface on a `k x k` grid of base face `face` (`u = i / (k - 1)`,
@@ -640,13 +656,35 @@ impl LimitSurface {
             }
             return Ok(out);
         }
-        let local = extract(&self.refiner, base, &self.points, piece)?;
-        let piece = Piece {
-            face: local.face,
-            ..piece
-        };
-        descend(&self.bases, local, piece, samples, &mut out, 0)?;
+        self.adaptive_samples(face, samples, &mut out)?;
         Ok(out)
+    }
+
+    /// Evaluates `samples` (`(index, u, v)`) of the quad `face`, which is neither a regular
+    /// nor a Stam patch, into `out[index]` through the face's local hierarchy
+    /// ([`refine_pending`]), whose shape does not depend on the samples: one point
+    /// ([`evaluate`](Self::evaluate)) and a grid get the same values, bit for bit.
+    fn adaptive_samples(
+        &self,
+        face: usize,
+        samples: &[(usize, f64, f64)],
+        out: &mut [LimitPoint],
+    ) -> Result<(), EvalError> {
+        let base = self.refiner.level(0);
+        let piece = Piece {
+            face,
+            rotation: 0,
+            jac: [[1.0, 0.0], [0.0, 1.0]],
+        };
+        let local = extract(&self.refiner, base, &self.points, piece)?;
+        let pending = vec![Pending {
+            piece: Piece {
+                face: local.face,
+                ..piece
+            },
+            samples: samples.to_vec(),
+        }];
+        split_pending(&self.bases, local, pending, out, 0)
     }
 
     /// [`evaluate_grid`](Self::evaluate_grid) for each of `faces`, in parallel over the
@@ -681,7 +719,11 @@ impl LimitSurface {
         #[cfg(feature = "rayon")]
         {
             use rayon::prelude::*;
-            faces.par_iter().map(one).collect()
+            // Faces differ in cost by two orders of magnitude (a regular patch against a
+            // face along a semi-sharp crease), and neighbours alike: runs of at most 16
+            // faces keep the work stealing fine-grained enough to balance the threads.
+            let run = 16; // not a weight: a chunk length
+            faces.par_iter().with_max_len(run).map(one).collect()
         }
         #[cfg(not(feature = "rayon"))]
         {
@@ -760,71 +802,22 @@ impl LimitSurface {
             return Err(EvalError::ParameterOutOfRange { face, u, v });
         }
         let base = self.refiner.level(0);
-        let mut piece = Piece {
+        let piece = Piece {
             face,
             rotation: 0,
             jac: [[1.0, 0.0], [0.0, 1.0]],
         };
-        let (mut s, mut t) = (u, v);
-        // Level 0 is evaluated in place; deeper levels live in a local refiner.
-        if let Some(q) = regular_patch(base, &self.points, piece, s, t) {
+        // Level 0 is evaluated in place; deeper levels live in the face's local hierarchy.
+        if let Some(q) = regular_patch(base, &self.points, piece, u, v) {
             return Ok(q);
         }
         if let Some(mut sp) = stam_patch(base, &self.points, piece, &self.bases) {
-            return Ok(sp.evaluate(s, t, MAX_DEPTH));
+            return Ok(sp.evaluate(u, v, MAX_DEPTH));
         }
-        let mut local = extract(&self.refiner, base, &self.points, piece)?;
-        piece.face = local.face;
-        for depth in 0..MAX_DEPTH {
-            let lev = local.refiner.level(0);
-            if let Some(q) = corner_limit(&local.refiner, &local.points, piece, s, t, false)? {
-                return Ok(q);
-            }
-            if let Some(q) = regular_patch(lev, &local.points, piece, s, t) {
-                return Ok(q);
-            }
-            if let Some(mut sp) = stam_patch(lev, &local.points, piece, &self.bases) {
-                return Ok(sp.evaluate(s, t, MAX_DEPTH - depth));
-            }
-            // Refine once and descend into the quadrant holding (s, t).
-            let mut r = local.refiner;
-            r.refine_uniform(1)?;
-            let pts = PrimvarRefiner::new(&r).interpolate(1, &local.points)?;
-            let (k, s2, t2, jc) = quadrant(s, t);
-            let fc = (piece.rotation + k) % 4;
-            let start = corner_offset(&r, piece.face);
-            let (child, rotation) = corner_child(&r, piece.face, start, fc)?;
-            let lev1 = r.level(1);
-            let jac = mul(piece.jac, jc);
-            let next = Piece {
-                face: child,
-                rotation,
-                jac,
-            };
-            s = s2;
-            t = t2;
-            // The child is evaluated in the refined neighbourhood when it is a regular or a
-            // Stam patch (its two rings are inside it); otherwise it is extracted again.
-            if let Some(q) = regular_patch(lev1, &pts, next, s, t) {
-                return Ok(q);
-            }
-            if let Some(mut sp) = stam_patch(lev1, &pts, next, &self.bases) {
-                return Ok(sp.evaluate(s, t, MAX_DEPTH - depth - 1));
-            }
-            local = extract(&r, lev1, &pts, next)?;
-            piece = Piece {
-                face: local.face,
-                ..next
-            };
-        }
-        // Within 2^-60 of an irregular vertex: its limit.
-        let (k, _, _, _) = quadrant(s, t);
-        let c = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)][k];
-        corner_limit(&local.refiner, &local.points, piece, c.0, c.1, true)?.ok_or(
-            EvalError::Internal {
-                what: "no limit at the last level",
-            },
-        )
+        let mut out = [LimitPoint::default()];
+        self.adaptive_samples(face, &[(0, u, v)], &mut out)?;
+        let [p] = out;
+        Ok(p)
     }
 }
 
@@ -853,6 +846,156 @@ fn quadrant(s: f64, t: f64) -> (usize, f64, f64, [[f64; 2]; 2]) {
     }
 }
 
+/// The deepest level of a face's shared local hierarchy ([`refine_pending`]); past it, and
+/// once the sharpness around every pending piece has settled, each piece with samples goes
+/// on alone ([`descend`]).
+const SHARED_DEPTH: usize = 16; // not a weight: a refinement depth
+
+/// A piece of a face's local hierarchy that is neither a regular nor a Stam patch, with the
+/// samples (`(index, s, t)` in the piece) that fall in it.
+struct Pending {
+    piece: Piece,
+    samples: Vec<(usize, f64, f64)>,
+}
+
+/// The Jacobian `d(s, t) / d(s', t')` of quadrant `k` (see [`quadrant`]).
+fn quadrant_jac(k: usize) -> [[f64; 2]; 2] {
+    let h = 0.5; // not a weight: the middle of the unit square
+    match k {
+        0 => [[h, 0.0], [0.0, h]],
+        1 => [[0.0, -h], [h, 0.0]],
+        2 => [[-h, 0.0], [0.0, -h]],
+        _ => [[0.0, h], [-h, 0.0]],
+    }
+}
+
+/// Child `child` of level 1 of a local hierarchy at `depth`: its `samples` are evaluated
+/// in place when it is a regular or a Stam patch, else it is pushed onto `next` (with or
+/// without samples).
+#[allow(clippy::too_many_arguments)]
+fn place_child(
+    bases: &[Option<StamBasis>],
+    lev1: &Level,
+    pts: &[P3],
+    child: Piece,
+    samples: Vec<(usize, f64, f64)>,
+    out: &mut [LimitPoint],
+    depth: usize,
+    next: &mut Vec<Pending>,
+) {
+    if let Some(g) = regular_net(lev1, pts, child) {
+        for &(n, s, t) in &samples {
+            out[n] = bspline_point(&g, s, t, child.jac);
+        }
+    } else if let Some(mut sp) = stam_patch(lev1, pts, child, bases) {
+        for &(n, s, t) in &samples {
+            out[n] = sp.evaluate(s, t, MAX_DEPTH - depth);
+        }
+    } else {
+        next.push(Pending {
+            piece: child,
+            samples,
+        });
+    }
+}
+
+/// Whether the rules around the piece have settled: no semi-sharp vertex or edge at its
+/// corners (further refinement then only resolves the irregular vertices themselves).
+fn settled_piece(lev: &Level, piece: Piece) -> bool {
+    let settled = |x: f32| x == 0.0 || x >= SHARPNESS_INFINITE;
+    lev.face_vertices(piece.face).iter().all(|&v| {
+        settled(lev.vertex_sharpness(v as usize))
+            && lev
+                .vertex_edges(v as usize)
+                .iter()
+                .all(|&e| settled(lev.edge_sharpness(e as usize)))
+    })
+}
+
+/// Refines the `pending` pieces of level 0 of `local` (at `depth`) together, one step for
+/// all of them, and goes on with their children ([`refine_pending`]).
+fn split_pending(
+    bases: &[Option<StamBasis>],
+    local: Local,
+    pending: Vec<Pending>,
+    out: &mut [LimitPoint],
+    depth: usize,
+) -> Result<(), EvalError> {
+    let mut r = local.refiner;
+    r.refine_uniform(1)?;
+    let pts = PrimvarRefiner::new(&r).interpolate(1, &local.points)?;
+    // The first face-vertex of each face of level 0 (`corner_offset` for all at once).
+    let lev0 = r.level(0);
+    let mut starts = Vec::with_capacity(lev0.num_faces());
+    let mut acc = 0;
+    for f in 0..lev0.num_faces() {
+        starts.push(acc);
+        acc += lev0.face_vertices(f).len();
+    }
+    let mut next = Vec::new();
+    for p in pending {
+        let mut inside: [Vec<(usize, f64, f64)>; 4] = Default::default();
+        for &(n, s, t) in &p.samples {
+            let (q, s2, t2, _) = quadrant(s, t);
+            inside[q].push((n, s2, t2));
+        }
+        for (k, samples) in inside.into_iter().enumerate() {
+            let fc = (p.piece.rotation + k) % 4;
+            let (child, rotation) = corner_child(&r, p.piece.face, starts[p.piece.face], fc)?;
+            let child = Piece {
+                face: child,
+                rotation,
+                jac: mul(p.piece.jac, quadrant_jac(k)),
+            };
+            place_child(
+                bases,
+                r.level(1),
+                &pts,
+                child,
+                samples,
+                out,
+                depth + 1,
+                &mut next,
+            );
+        }
+    }
+    refine_pending(bases, r, pts, next, out, depth + 1)
+}
+
+/// The pieces `pending` of level 1 of `r` (points `pts`, at `depth`): while the sharpness
+/// around some of them has not settled, their two rings are extracted together as one
+/// local mesh and refined together ([`split_pending`]; the feature-adaptive refinement of
+/// one face, as OpenSubdiv Far refines only a selection of faces), whether or not they hold
+/// samples, so that the hierarchy does not depend on the samples asked for. Then each piece
+/// with samples goes on in its own two rings ([`descend`]): what is left are the points
+/// next to irregular vertices, whose pieces never become regular.
+fn refine_pending(
+    bases: &[Option<StamBasis>],
+    r: Refiner,
+    pts: Vec<P3>,
+    mut pending: Vec<Pending>,
+    out: &mut [LimitPoint],
+    depth: usize,
+) -> Result<(), EvalError> {
+    if pending.is_empty() {
+        return Ok(());
+    }
+    let lev1 = r.level(1);
+    if depth >= SHARED_DEPTH || pending.iter().all(|p| settled_piece(lev1, p.piece)) {
+        for p in &pending {
+            alone(bases, &r, &pts, p.piece, &p.samples, out, depth)?;
+        }
+        return Ok(());
+    }
+    let seeds: Vec<u32> = pending.iter().map(|p| p.piece.face as u32).collect();
+    let local = extract_many(&r, lev1, &pts, &seeds)?;
+    for (i, p) in pending.iter_mut().enumerate() {
+        p.piece.face = i;
+    }
+    drop((r, pts));
+    split_pending(bases, local, pending, out, depth)
+}
+
 /// Evaluates `samples` (`(index, s, t)` in the piece) into `out`, refining the piece once
 /// for all of them when it is not regular.
 fn descend(
@@ -873,7 +1016,7 @@ fn descend(
     let mut rest = Vec::new();
     for &(n, s, t) in samples {
         let force = depth >= MAX_DEPTH;
-        if let Some(q) = corner_limit(&local.refiner, &local.points, piece, s, t, force)? {
+        if let Some(q) = corner_limit(&local.refiner, 0, &local.points, piece, s, t, force)? {
             out[n] = q;
         } else if let Some(g) = &regular {
             out[n] = bspline_point(g, s, t, piece.jac);
@@ -883,7 +1026,7 @@ fn descend(
             // Within 2^-60 of an irregular vertex: its limit.
             let (k, _, _, _) = quadrant(s, t);
             let c = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)][k];
-            out[n] = corner_limit(&local.refiner, &local.points, piece, c.0, c.1, true)?.ok_or(
+            out[n] = corner_limit(&local.refiner, 0, &local.points, piece, c.0, c.1, true)?.ok_or(
                 EvalError::Internal {
                     what: "no limit at the last level",
                 },
@@ -988,12 +1131,39 @@ fn eval_child(
         }
         return Ok(());
     }
-    let sub = extract(r, lev1, pts, piece)?;
+    alone(bases, r, pts, piece, samples, out, depth)
+}
+
+/// Evaluates `samples` of `piece`, a face of level 1 of `r` (points `pts`) at `depth` that
+/// is neither a regular nor a Stam patch, in its own two rings: the samples at a corner
+/// that takes its limit mask ([`corner_limit`]) first, in place; the rest in the piece's
+/// extracted neighbourhood ([`descend`]), which is only built when some are left.
+fn alone(
+    bases: &[Option<StamBasis>],
+    r: &Refiner,
+    pts: &[P3],
+    piece: Piece,
+    samples: &[(usize, f64, f64)],
+    out: &mut [LimitPoint],
+    depth: usize,
+) -> Result<(), EvalError> {
+    let force = depth >= MAX_DEPTH;
+    let mut rest = Vec::new();
+    for &(n, s, t) in samples {
+        match corner_limit(r, 1, pts, piece, s, t, force)? {
+            Some(q) => out[n] = q,
+            None => rest.push((n, s, t)),
+        }
+    }
+    if rest.is_empty() {
+        return Ok(());
+    }
+    let sub = extract(r, r.level(1), pts, piece)?;
     let next = Piece {
         face: sub.face,
         ..piece
     };
-    descend(bases, sub, next, samples, out, depth)
+    descend(bases, sub, next, &rest, out, depth)
 }
 
 /// A local mesh: the faces within two rings of a piece, as a refiner of its own.
@@ -1009,16 +1179,49 @@ pub(crate) fn extract(
     pts: &[P3],
     piece: Piece,
 ) -> Result<Local, EvalError> {
-    // Small sets (tens of faces and vertices): sorted vectors instead of hash maps.
-    let mut faces: Vec<u32> = vec![piece.face as u32];
-    let mut seen_f: Vec<u32> = faces.clone();
-    let mut ring: Vec<u32> = lev.face_vertices(piece.face).to_vec();
+    extract_many(r, lev, pts, &[piece.face as u32])
+}
+
+/// The faces within two rings of any of `seeds` (distinct faces of `lev`) as one local
+/// mesh, seed `i` becoming local face `i` (for one seed: [`extract`]).
+pub(crate) fn extract_many(
+    r: &Refiner,
+    lev: &Level,
+    pts: &[P3],
+    seeds: &[u32],
+) -> Result<Local, EvalError> {
+    // The faces seen: a mark per face of a small level (a local one, a few times the size
+    // of the result), else a sorted vector (the base level, where marks would cost a pass
+    // over the whole mesh per face).
+    let small = lev.num_faces() <= 4096; // not a weight: a face count
+    let mut marks = vec![false; if small { lev.num_faces() } else { 0 }];
+    let mut seen_f: Vec<u32> = Vec::new();
+    let mut first_time = |f: u32| -> bool {
+        if small {
+            !core::mem::replace(&mut marks[f as usize], true)
+        } else {
+            match seen_f.binary_search(&f) {
+                Ok(_) => false,
+                Err(i) => {
+                    seen_f.insert(i, f);
+                    true
+                }
+            }
+        }
+    };
+    for &f in seeds {
+        first_time(f);
+    }
+    let mut faces: Vec<u32> = seeds.to_vec();
+    let mut ring: Vec<u32> = seeds
+        .iter()
+        .flat_map(|&f| lev.face_vertices(f as usize).iter().copied())
+        .collect();
     for _ in 0..2 {
         let mut next = Vec::new();
         for &v in &ring {
             for &f in lev.vertex_faces(v as usize) {
-                if let Err(i) = seen_f.binary_search(&f) {
-                    seen_f.insert(i, f);
+                if first_time(f) {
                     faces.push(f);
                     next.extend_from_slice(lev.face_vertices(f as usize));
                 }
@@ -1027,25 +1230,29 @@ pub(crate) fn extract(
         ring = next;
     }
     // Local ids in order of first appearance; `map` is sorted by base vertex.
-    let mut map: Vec<(u32, u32)> = Vec::new();
-    let mut local_pts = Vec::new();
     let mut sizes = Vec::with_capacity(faces.len());
-    let mut fv = Vec::new();
+    let mut global = Vec::new();
     for &f in &faces {
         let vs = lev.face_vertices(f as usize);
         sizes.push(vs.len() as u32);
-        for &v in vs {
-            let id = match map.binary_search_by_key(&v, |x| x.0) {
-                Ok(i) => map[i].1,
-                Err(i) => {
-                    local_pts.push(pts[v as usize]);
-                    let id = local_pts.len() as u32 - 1;
-                    map.insert(i, (v, id));
-                    id
-                }
-            };
-            fv.push(id);
+        global.extend_from_slice(vs);
+    }
+    let mut map: Vec<(u32, u32)> = global.iter().map(|&v| (v, u32::MAX)).collect();
+    map.sort_unstable();
+    map.dedup();
+    let mut local_pts = Vec::with_capacity(map.len());
+    let mut fv = Vec::with_capacity(global.len());
+    for &v in &global {
+        let i = map
+            .binary_search_by_key(&v, |x| x.0)
+            .map_err(|_| EvalError::Internal {
+                what: "a face vertex outside the local mesh",
+            })?;
+        if map[i].1 == u32::MAX {
+            map[i].1 = local_pts.len() as u32;
+            local_pts.push(pts[v as usize]);
         }
+        fv.push(map[i].1);
     }
     let local = |v: u32| {
         map.binary_search_by_key(&v, |x| x.0)
@@ -1438,12 +1645,14 @@ fn becomes_regular(lev: &Level, v: usize) -> bool {
     }
 }
 
-/// The limit at a corner of the piece from the vertex's limit mask, when `(s, t)` is that
+/// The limit at a corner of the piece (a face of level `level` of `r`) from the vertex's
+/// limit mask, when `(s, t)` is that
 /// corner and refinement would never make the piece at it regular: an extraordinary vertex
 /// whose rule has settled (no semi-sharp edges or sharpness at it) with quads around it.
 /// With `force` (the last level, where the piece is `2^-60` of the face) any vertex.
 fn corner_limit(
     r: &Refiner,
+    level: usize,
     pts: &[P3],
     piece: Piece,
     s: f64,
@@ -1457,7 +1666,7 @@ fn corner_limit(
         (0.0, 1.0) => 3,
         _ => return Ok(None),
     };
-    let lev = r.level(0);
+    let lev = r.level(level);
     let c = piece_corners(lev, piece);
     let v = c[k] as usize;
     let refine_on = becomes_regular(lev, v)
@@ -1465,21 +1674,22 @@ fn corner_limit(
             .vertex_faces(v)
             .iter()
             .any(|&f| lev.face_vertices(f as usize).len() != 4);
-    vertex_limit(r, pts, v, force, refine_on)
+    vertex_limit(r, level, pts, v, force, refine_on)
 }
 
-/// The limit of vertex `v` of level 0 of `r` from its limit and tangent masks, unless
+/// The limit of vertex `v` of level `level` of `r` from its limit and tangent masks, unless
 /// (without `force`) refinement should go on there: `refine_on` (the scheme's own test that
 /// pieces at `v` become regular), sharpness not settled yet, a dart, or a smooth boundary
 /// vertex. Shared by Catmull-Clark and Loop.
 pub(crate) fn vertex_limit(
     r: &Refiner,
+    level: usize,
     pts: &[P3],
     v: usize,
     force: bool,
     refine_on: bool,
 ) -> Result<Option<LimitPoint>, EvalError> {
-    let lev = r.level(0);
+    let lev = r.level(level);
     if !force {
         let settled = |x: f32| x == 0.0 || x >= SHARPNESS_INFINITE;
         if refine_on
@@ -1500,7 +1710,7 @@ pub(crate) fn vertex_limit(
     }
     // The vertex's masks alone (the values `PrimvarRefiner::limit` gives it).
     let [position, du, dv] =
-        crate::limit::limit_of_vertex(r, 0, v, pts).ok_or(EvalError::Internal {
+        crate::limit::limit_of_vertex(r, level, v, pts).ok_or(EvalError::Internal {
             what: "no limit masks at a local vertex",
         })?;
     Ok(Some(LimitPoint {

@@ -360,7 +360,7 @@ fn corner_limit(
     };
     let lev = r.level(0);
     let v = tri_corners(lev, piece)[k] as usize;
-    vertex_limit(r, pts, v, force, becomes_regular(lev, v))
+    vertex_limit(r, 0, pts, v, force, becomes_regular(lev, v))
 }
 
 /// Evaluates `samples` (`(index, u, v)`) of base triangle `face` of `r` (points `pts`)
