@@ -542,7 +542,8 @@ impl LimitSurface {
     /// `v = j / (k - 1)`, `i` fastest; for Loop Bfr's triangle grid, the `k (k + 1) / 2`
     /// points `i + j <= k - 1` in rows of increasing `j`), equal point for point to
     /// [`evaluate`](Self::evaluate) but sharing the local refinement between the points:
-    /// each piece is refined once for all the points in it. For an `n`-gon, `n` such grids,
+    /// an irregular face's local hierarchy (the pending pieces of each level refined
+    /// together, the same for any samples) is built once for all of them. For an `n`-gon, `n` such grids,
     /// one per sub-face in corner order, over the normalised `(s, t)` of
     /// [`evaluate_subface`](Self::evaluate_subface) (the layout of OpenSubdiv Bfr's
     /// tessellations), equal to it point for point.
