@@ -543,10 +543,10 @@ impl LimitSurface {
     /// points `i + j <= k - 1` in rows of increasing `j`), equal point for point to
     /// [`evaluate`](Self::evaluate) but sharing the local refinement between the points:
     /// an irregular face's local hierarchy (the pending pieces of each level refined
-    /// together, the same for any samples) is built once for all of them. For an `n`-gon, `n` such grids,
-    /// one per sub-face in corner order, over the normalised `(s, t)` of
-    /// [`evaluate_subface`](Self::evaluate_subface) (the layout of OpenSubdiv Bfr's
-    /// tessellations), equal to it point for point.
+    /// together, the same for any samples) is built once for all of them. For an
+    /// `n`-gon, `n` such grids, one per sub-face in corner order, over the normalised
+    /// `(s, t)` of [`evaluate_subface`](Self::evaluate_subface) (the layout of
+    /// OpenSubdiv Bfr's tessellations), equal to it point for point.
     ///
     /// # Errors
     /// As [`evaluate`](Self::evaluate); [`EvalError::Unsupported`] for `k` below 2 or above
