@@ -13,7 +13,7 @@ use crate::engine;
 use crate::engine::Laps;
 use crate::meshio::{Format, read_mesh, write_file, write_mesh, write_mesh_with};
 use crate::own;
-use crate::{Boundary, CliError, Creasing, LoopWeights, Scheme};
+use crate::{Boundary, CliError, Creasing, LoopWeights, MidEdgeWeights, Scheme};
 
 /// Arguments of `krpa subdivide`.
 pub struct SubdivideArgs {
@@ -22,6 +22,7 @@ pub struct SubdivideArgs {
     pub boundary: Option<Boundary>,
     pub creasing: Option<Creasing>,
     pub loop_weights: Option<LoopWeights>,
+    pub mid_edge_weights: Option<MidEdgeWeights>,
     pub fvar_mode: Option<krpa_scheme::FVarLinearInterpolation>,
     pub limit: bool,
     pub threads: Option<u32>,
@@ -86,23 +87,18 @@ pub fn subdivide(a: &SubdivideArgs) -> Result<(), CliError> {
             a.scheme.name()
         ));
     }
+    if a.mid_edge_weights.is_some() && a.scheme != Scheme::MidEdge {
+        crate::warn(format!(
+            "--mid-edge-weights applies to mid-edge only; ignored for {}",
+            a.scheme.name()
+        ));
+    }
     if let Some(own) = own::own(a.scheme) {
         if a.limit && !own.has_limit() {
             return Err(CliError::Internal(format!(
                 "limit positions of the {} scheme are not built yet",
                 a.scheme.name()
             )));
-        }
-        if !own.kind().supports_creases() && (a.boundary.is_some() || a.creasing.is_some()) {
-            crate::warn(format!(
-                "--boundary and --creasing apply to catmull-clark, loop and bilinear; {} has its own boundary rule and {}",
-                a.scheme.name(),
-                if own.kind().supports_creases() {
-                    "decays creases uniformly"
-                } else {
-                    "no creases"
-                }
-            ));
         }
         let (pool, threads) = pool(a.threads)?;
         let b = bar(large, 0, "{spinner} subdividing {elapsed}");
@@ -112,13 +108,19 @@ pub fn subdivide(a: &SubdivideArgs) -> Result<(), CliError> {
             own::subdivide(
                 &data,
                 &name,
-                a.scheme,
                 own,
                 a.levels,
                 a.memory_budget,
                 a.stats,
                 a.limit,
-                (a.boundary, a.creasing),
+                (
+                    a.boundary,
+                    a.creasing,
+                    a.mid_edge_weights.map(|w| match w {
+                        MidEdgeWeights::Basic => krpa_scheme::MidEdgeWeights::Basic,
+                        MidEdgeWeights::Improved => krpa_scheme::MidEdgeWeights::Improved,
+                    }),
+                ),
             )
         });
         let mut r = r?;
@@ -130,7 +132,7 @@ pub fn subdivide(a: &SubdivideArgs) -> Result<(), CliError> {
                 a.scheme.name()
             ));
         }
-        return finish(a, r, read_ns, out_format, threads, large, laps);
+        return finish(a, r, read_ns, out_format, (&pool, threads), large, laps);
     }
     let scheme = engine::kind(a.scheme)?;
     let mut options = engine::options(&data.tags, a.boundary, a.creasing);
@@ -162,7 +164,7 @@ pub fn subdivide(a: &SubdivideArgs) -> Result<(), CliError> {
     let mut r = result?;
     r.times.reconcile(setup_ns, laps.lap());
     b.finish_and_clear();
-    finish(a, r, read_ns, out_format, threads, large, laps)
+    finish(a, r, read_ns, out_format, (&pool, threads), large, laps)
 }
 
 /// krpa-subdiv's parallel parts (child topology and interpolation) run on a local pool of
@@ -205,13 +207,14 @@ fn write_with(
     })
 }
 
-/// Writes the result of `krpa subdivide` and its stats line.
+/// Writes the result of `krpa subdivide` (its lines formatted on the run's pool) and its
+/// stats line.
 fn finish(
     a: &SubdivideArgs,
     mut r: engine::Subdivided,
     read_ns: u64,
     out_format: Format,
-    threads: usize,
+    (pool, threads): (&rayon::ThreadPool, usize),
     large: bool,
     mut laps: Laps,
 ) -> Result<(), CliError> {
@@ -220,7 +223,7 @@ fn finish(
     if out_format != Format::Obj && !r.data.tags.holes.is_empty() {
         drop_holes(&mut r.data);
     }
-    let written = write_with(&a.output, &r.data, a.precision);
+    let written = pool.install(|| write_with(&a.output, &r.data, a.precision));
     b.finish_and_clear();
     written?;
     // Freeing the output is part of writing it (not left for after the stats line).
@@ -319,14 +322,7 @@ pub fn convert(
     let (data, _) = read_mesh(input)?;
     write_mesh_with(output, &data, precision)?;
     note_precision(target, precision);
-    let lost = target.cannot_hold(&data);
-    if !lost.is_empty() {
-        eprintln!(
-            "krpa: note: {} cannot hold {}; they are not written",
-            target.name().to_ascii_uppercase(),
-            lost.join(", ")
-        );
-    }
+    note_lost(target, &data);
     if target.triangles_only() && data.face_sizes.iter().any(|&n| n > 3) {
         eprintln!(
             "krpa: note: {} holds triangles only; polygons are cut into fans from their first corner (krpa triangulate --ears for non-convex ones)",
@@ -338,7 +334,9 @@ pub fn convert(
 
 /// `krpa triangulate`: every polygon cut into triangles by the half-edge mesh's
 /// [`SurfaceMesh::triangulate`](krpa_mesh::SurfaceMesh::triangulate) (fan or ear
-/// clipping); tags on existing edges and vertices are kept, new diagonals are smooth.
+/// clipping), through [`ObjData::triangulate`]: tags on existing edges and vertices are
+/// kept, new diagonals are smooth, each triangle keeps its polygon's group, object,
+/// material and smoothing group and its corners' `vt` / `vn` indices.
 pub fn triangulate(
     input: &Path,
     output: &Path,
@@ -347,20 +345,28 @@ pub fn triangulate(
 ) -> Result<(), CliError> {
     let target = Format::of(output)?;
     let (data, _) = read_mesh(input)?;
-    let (mut mesh, _) =
-        krpa_mesh::SurfaceMesh::from_obj(&data, Default::default()).map_err(crate::meshio::bad)?;
     let method = if ears {
         krpa_mesh::Triangulation::EarClipping
     } else {
         krpa_mesh::Triangulation::Fan
     };
-    let faces: Vec<_> = mesh.faces().collect();
-    for f in faces {
-        mesh.triangulate(f, method).map_err(crate::meshio::bad)?;
-    }
-    write_mesh_with(output, &mesh.to_obj(), precision)?;
+    let out = data.triangulate(method).map_err(crate::meshio::bad)?;
+    write_mesh_with(output, &out, precision)?;
     note_precision(target, precision);
+    note_lost(target, &out);
     Ok(())
+}
+
+/// Says on stderr what of `data` the target format could not hold.
+fn note_lost(target: Format, data: &ObjData) {
+    let lost = target.cannot_hold(data);
+    if !lost.is_empty() {
+        eprintln!(
+            "krpa: note: {} cannot hold {}; they are not written",
+            target.name().to_ascii_uppercase(),
+            lost.join(", ")
+        );
+    }
 }
 
 /// Arguments of `krpa render`.
@@ -398,13 +404,12 @@ pub fn render(a: &RenderArgs) -> Result<(), CliError> {
         data = own::subdivide(
             &data,
             &name,
-            s,
             own,
             levels,
             krpa_subdiv::DEFAULT_MEMORY_BUDGET,
             false,
             false,
-            (None, None),
+            (None, None, None),
         )?
         .data;
     } else if let (Some(s), Some(levels)) = (a.scheme, a.levels) {

@@ -269,6 +269,15 @@ pub enum LoopWeights {
     Warren,
 }
 
+/// The mid-edge scheme's weights.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum MidEdgeWeights {
+    /// Every new vertex at its edge's midpoint (Peters and Reif's basic scheme, OpenMesh's).
+    Basic,
+    /// The improved circulant mask at faces of other than four sides.
+    Improved,
+}
+
 /// `WIDTHxHEIGHT`, checked against the renderer's own limits (with the supersampling
 /// `render` uses), so that every size accepted here renders.
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
@@ -290,7 +299,7 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
 enum Command {
     /// Subdivide a mesh N times with a scheme and write the result.
     #[command(
-        after_help = "Schemes built: catmull-clark, loop (triangle meshes only) and bilinear, by krpa-subdiv (equal to OpenSubdiv); sqrt3 (triangles; Kobbelt's boundary rule, equal to OpenMesh and CGAL on untagged meshes), doo-sabin (equal to CGAL), butterfly (modified butterfly, triangles, equal to OpenMesh), mid-edge (Peters and Reif's basic scheme, equal to OpenMesh's midpoint), kobbelt (Kobbelt's interpolatory quad scheme on quad meshes: interior vertices of any valence from 3, through virtual points; boundary vertices of any valence, the grid lines from the interior ending there) and interpolating-sqrt3 (Labsik and Greiner's, triangles, their boundary kept in odd steps and trisected by the ternary four-point rule in even ones, equal to OpenMesh on closed meshes and on open ones without faces of two boundary edges), by krpa-subdiv's engine with their own splits. All six take crease and corner tags and write the decayed ones: sqrt3 and interpolating-sqrt3 refine a crease as their boundary (kept in odd steps, trisected by the ternary cubic B-spline rule, resp. the ternary four-point rule, in even ones; sharpness decays by one per two steps; interpolating-sqrt3 refines sharpness below 1 as smooth), butterfly and kobbelt by the four-point rule along the crease chain (sharpness decays by one per step, --creasing chaikin as in OpenSubdiv), doo-sabin and mid-edge by Chaikin's rule (the quadratic B-spline: a crease edge's two faces share its points at 1/4 and 3/4; sharpness decays by one per step; a semi-sharp edge below 1 pulls doo-sabin's corner points towards them and leaves mid-edge's midpoints as they are; their boundaries stay CGAL's and OpenMesh's), semi-sharp values blend as in OpenSubdiv and sharp corners stay fixed; for all six, --boundary none falls back to edge-only with a warning. These six have no holes or other boundary modes in the command (hole tags are bad input; the library refines holes for butterfly and kobbelt), --limit through krpa-subdiv's limits: sqrt3 by Kobbelt's limit mask inside and the ternary cubic B-spline's limit on the boundary and on creases (a sharp corner is its own limit; a semi-sharp edge below 1 has no limit rule; on an open or creased mesh refined an odd number of levels the interior vertices of faces on the boundary or a crease have no rule: bad input naming the vertex; use an even level count), the interpolating butterfly, kobbelt and interpolating-sqrt3 by the points themselves (every refined point is on the limit surface, so --limit writes the same points); doo-sabin and mid-edge have their limit points at faces, not vertices, so --limit exits 4 for them.
+        after_help = "Schemes built: catmull-clark, loop (triangle meshes only) and bilinear, by krpa-subdiv (equal to OpenSubdiv); sqrt3 (triangles; Kobbelt's boundary rule, equal to OpenMesh and CGAL on untagged meshes), doo-sabin (equal to CGAL), butterfly (modified butterfly, triangles, equal to OpenMesh), mid-edge (Peters and Reif's basic scheme, equal to OpenMesh's midpoint), kobbelt (Kobbelt's interpolatory quad scheme on quad meshes: interior vertices of any valence from 3, through virtual points; boundary vertices of any valence, the grid lines from the interior ending there) and interpolating-sqrt3 (Labsik and Greiner's, triangles, their boundary kept in odd steps and trisected by the ternary four-point rule in even ones, equal to OpenMesh on closed meshes and on open ones without faces of two boundary edges), by krpa-subdiv's engine with their own splits. All six take crease and corner tags and write the decayed ones: sqrt3 and interpolating-sqrt3 refine a crease as their boundary (kept in odd steps, trisected by the ternary cubic B-spline rule, resp. the ternary four-point rule, in even ones; sharpness decays by one per two steps; interpolating-sqrt3 refines sharpness below 1 as smooth), butterfly and kobbelt by the four-point rule along the crease chain (sharpness decays by one per step, --creasing chaikin as in OpenSubdiv), doo-sabin and mid-edge by Chaikin's rule (the quadratic B-spline: a crease edge's two faces share its points at 1/4 and 3/4; sharpness decays by one per step; a semi-sharp edge below 1 pulls doo-sabin's corner points towards them and leaves mid-edge's midpoints as they are; their boundaries stay CGAL's and OpenMesh's), semi-sharp values blend as in OpenSubdiv and sharp corners stay fixed. All six take hole tags and the three boundary modes: a hole face is refined as if it were there (every point as without it, as OpenSubdiv refines holes) and its child faces are holes; for sqrt3, interpolating-sqrt3, doo-sabin and mid-edge, whose child faces straddle parent faces, every child face that overlaps a hole face is a hole (for doo-sabin and mid-edge the faces left are those of the mesh without the hole faces); --boundary none makes the faces at the boundary holes, as OpenSubdiv does; edge-and-corner keeps the corners of one face as sharp corners where the scheme has a boundary rule (doo-sabin and mid-edge make no boundary faces, so there it equals edge-only). --limit through krpa-subdiv's limits: sqrt3 by Kobbelt's limit mask inside and the ternary cubic B-spline's limit on the boundary and on creases (a sharp corner is its own limit; a semi-sharp edge below 1 has no limit rule; on an open or creased mesh refined an odd number of levels the interior vertices of faces on the boundary or a crease have no rule: bad input naming the vertex; use an even level count), the interpolating butterfly, kobbelt and interpolating-sqrt3 by the points themselves (every refined point is on the limit surface, so --limit writes the same points); doo-sabin and mid-edge have their limit points at faces, not vertices, so --limit exits 4 for them.
 
 Boundary mode and crease method come from the file's tags (OBJ `t interpolateboundary` 0 none, 1 edge-and-corner, 2 edge-only; `t creasemethod` normal or chaikin), else edge-only and uniform; the flags override them. `t smoothtriangles` chooses Catmull-Clark's triangle weights. Creases, corners and holes from the tags go to the refiner.
 
@@ -315,6 +324,11 @@ The output is the last level: its faces (hole faces stay, tagged `t hole`, as Op
         /// (3 / (8 n)); --scheme loop only. No file tag holds it.
         #[arg(long, value_enum)]
         loop_weights: Option<LoopWeights>,
+        /// The mid-edge scheme's weights: basic (every new vertex at its edge's midpoint;
+        /// default) or improved (at faces of other than four sides a circulant mask that
+        /// gives the regular contraction 1/2 per two steps); --scheme mid-edge only.
+        #[arg(long, value_enum)]
+        mid_edge_weights: Option<MidEdgeWeights>,
         /// Interpolation of the texture coordinates (OBJ `vt`, refined as face-varying data
         /// with their seams): none, corners-only, corners-plus1, corners-plus2, boundaries
         /// or all (default: the file's facevaryinginterpolateboundary tag, else all).
@@ -490,6 +504,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
             boundary,
             creasing,
             loop_weights,
+            mid_edge_weights,
             fvar_mode,
             limit,
             threads,
@@ -504,6 +519,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
             boundary,
             creasing,
             loop_weights,
+            mid_edge_weights,
             fvar_mode,
             limit,
             threads,

@@ -253,13 +253,12 @@ pub enum SubdivError {
         /// The boundary vertex.
         vertex: u32,
     },
-    /// The descriptor carries holes (which the schemes beyond OpenSubdiv's do not have yet;
-    /// boundary mode none, which makes holes of the faces at a boundary, counts as holes)
-    /// or creases or corners of positive sharpness for a scheme without crease rules
-    /// ([`SchemeKind::supports_creases`](krpa_scheme::SchemeKind::supports_creases) false;
-    /// sharpness 0 is accepted: it is no crease).
+    /// The descriptor carries creases or corners of positive sharpness for a scheme without
+    /// crease rules ([`SchemeKind::supports_creases`](krpa_scheme::SchemeKind::supports_creases)
+    /// false; sharpness 0 is accepted: it is no crease). Every scheme takes holes and every
+    /// boundary mode.
     #[error(
-        "the {scheme} scheme does not take the mesh's tags (holes, boundary mode none, or creases and corners where it has no crease rules)"
+        "the {scheme} scheme does not take the mesh's tags (creases and corners where it has no crease rules)"
     )]
     TagsNotSupported {
         /// The scheme.
@@ -296,9 +295,10 @@ pub enum SubdivError {
         /// Why there is no rule.
         reason: &'static str,
     },
-    /// Limits asked of the wrong sites: the dual schemes (Doo-Sabin, mid-edge) have their
-    /// limit points at faces ([`PrimvarRefiner::face_limit`](crate::PrimvarRefiner::face_limit)),
-    /// the others at vertices ([`PrimvarRefiner::limit`](crate::PrimvarRefiner::limit)).
+    /// Limits asked of the wrong sites: face limits
+    /// ([`PrimvarRefiner::face_limit`](crate::PrimvarRefiner::face_limit)) exist for the dual
+    /// schemes (Doo-Sabin, mid-edge) only; every scheme has vertex limits
+    /// ([`PrimvarRefiner::limit`](crate::PrimvarRefiner::limit)).
     #[error("the {scheme} scheme's limit points are at its {sites}: use {api}")]
     LimitSites {
         /// The scheme.

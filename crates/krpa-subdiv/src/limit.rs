@@ -24,11 +24,13 @@ pub(crate) struct NoRule {
     pub reason: &'static str,
 }
 
-/// Calls `f` for every limit site of `level` (its vertices, or its faces for the dual
-/// schemes: [`SchemeKind::limit_at_faces`]) with the site's limit terms, or why it has none.
+/// Calls `f` for every limit site of `level` (its vertices, or with `faces` its faces, for
+/// the dual schemes: [`SchemeKind::limit_at_faces`]) with the site's limit terms, or why it
+/// has none.
 pub(crate) fn for_each_limit(
     refiner: &crate::Refiner,
     level: usize,
+    faces: bool,
     tangents: bool,
     mut f: impl FnMut(usize, Result<&LimitTerms, NoRule>),
 ) {
@@ -45,7 +47,35 @@ pub(crate) fn for_each_limit(
         SchemeKind::Loop => limit_terms::<Loop>(options, l, all, tangents, |v, t| f(v, Ok(t))),
         // The step from an odd level trisects the boundary (`Refinement::trisects`).
         SchemeKind::Sqrt3 => sqrt3_terms(l, level % 2 == 1, tangents, f), // not a weight: parity
-        SchemeKind::DooSabin | SchemeKind::MidEdge => face_terms(refiner.scheme(), l, tangents, f),
+        SchemeKind::DooSabin | SchemeKind::MidEdge if faces => {
+            let improved = refiner.scheme() == SchemeKind::MidEdge
+                && options.mid_edge_weights == krpa_scheme::MidEdgeWeights::Improved;
+            if improved {
+                improved_mid_edge_terms(l, level, tangents, f);
+            } else {
+                face_terms(refiner.scheme(), l, tangents, f);
+            }
+        }
+        SchemeKind::MidEdge
+            if options.mid_edge_weights == krpa_scheme::MidEdgeWeights::Improved =>
+        {
+            // A vertex's vertex face one level down is not yet a circulant block under the
+            // improved weights (its edges may take a neighbour's mask), so its limit would
+            // need two steps pulled back: not built; face limits are.
+            for v in 0..l.num_vertices() {
+                f(
+                    v,
+                    Err(NoRule {
+                        what: "position",
+                        reason: "vertex limits of the mid-edge scheme under its improved \
+                                 weights are not built (its face limits are)",
+                    }),
+                );
+            }
+        }
+        SchemeKind::DooSabin | SchemeKind::MidEdge => {
+            dual_vertex_terms(refiner.scheme(), l, tangents, f)
+        }
         SchemeKind::Butterfly | SchemeKind::Kobbelt | SchemeKind::InterpolatingSqrt3 => {
             interpolating_terms(refiner.scheme(), l, tangents, f)
         }
@@ -102,6 +132,10 @@ fn sqrt3_terms(
     let (mut pm, mut t1, mut t2) = (Mask::new(), Mask::new(), Mask::new());
     let mut ring = Vec::new();
     let curve = CurveRule::TernaryCubicBSpline.limit_mask();
+    // The trisecting step, built when the first vertex needs it.
+    let mut step: Option<Option<crate::limit_step::Sqrt3Step>> = None;
+    let mut masks = [Mask::new(), Mask::new(), Mask::new()];
+    let mut child = Vec::new();
     for v in 0..l.num_vertices() {
         clear(&mut t);
         if l.vertex_edges(v).is_empty() {
@@ -195,13 +229,21 @@ fn sqrt3_terms(
                     .any(|&e| is_crease(l, e as usize))
             });
         if near_boundary {
-            f(
-                v,
-                Err(NoRule {
+            // Kobbelt's mask of the child, pulled back through the trisecting step.
+            if step.is_none() {
+                step = Some(crate::limit_step::Sqrt3Step::new(l));
+            }
+            let r = match step.as_ref().and_then(|s| s.as_ref()) {
+                Some(s) => s.terms(v, tangents, &mut ring, &mut masks, &mut child, &mut t),
+                None => Err(NoRule {
                     what: "position",
-                    reason: "an interior vertex of a face on the boundary or a crease before a trisecting step",
+                    reason: "an interior vertex of a face with two crease edges before a trisecting step",
                 }),
-            );
+            };
+            match r {
+                Ok(()) => f(v, Ok(&t)),
+                Err(e) => f(v, Err(e)),
+            }
             continue;
         }
         ring_of(l, v, &mut ring);
@@ -213,6 +255,36 @@ fn sqrt3_terms(
             ring_terms(v, &ring, &t2, &mut t.tan2);
         }
         f(v, Ok(&t));
+    }
+}
+
+/// The dual schemes at the vertices of a level: the limit of each vertex's face one level
+/// down (the face of its children), pulled back through the step
+/// ([`crate::limit_step::DualStep`]); interior vertices whose faces keep the smooth rule.
+fn dual_vertex_terms(
+    scheme: SchemeKind,
+    l: &Level,
+    tangents: bool,
+    mut f: impl FnMut(usize, Result<&LimitTerms, NoRule>),
+) {
+    let mut t = LimitTerms {
+        pos: Vec::new(),
+        tan1: Vec::new(),
+        tan2: Vec::new(),
+    };
+    let step = crate::limit_step::DualStep::new(l, scheme);
+    let mut scratch = crate::limit_step::DualScratch::default();
+    for v in 0..l.num_vertices() {
+        clear(&mut t);
+        if l.vertex_edges(v).is_empty() {
+            t.pos.push((v as u32, 1.0)); // not a weight: an unused vertex is its own limit
+            f(v, Ok(&t));
+            continue;
+        }
+        match step.terms(l, v, tangents, &mut scratch, &mut t) {
+            Ok(()) => f(v, Ok(&t)),
+            Err(e) => f(v, Err(e)),
+        }
     }
 }
 
@@ -261,6 +333,84 @@ fn face_terms(
             }
             t.tan1.extend(fv.iter().copied().zip(c.iter().copied()));
             t.tan2.extend(fv.iter().copied().zip(s.iter().copied()));
+        }
+        f(face, Ok(&t));
+    }
+}
+
+/// The mid-edge scheme under [`krpa_scheme::MidEdgeWeights::Improved`]: each face's limit
+/// point from level 1 on (`level >= 1`; at level 0 no face has a rule).
+///
+/// The improved mask ([`ImprovedMidEdge`](crate::split::weights::ImprovedMidEdge)) makes
+/// a face's new corners a circulant of its own corners only when every edge point of the
+/// face takes the face's own mask, or every one is a midpoint. From level 2 on that holds
+/// for every face: every interior vertex has had valence 4 since level 1, so the faces of
+/// level 2 that take the mask are separated by quads. At level 1 a face may still be
+/// mixed (an improved hexagon beside improved and plain triangles) or beside an improved
+/// face. So the limit of a face of level `L >= 1` is taken one step down: the centroid of
+/// its child, which is such a circulant block from level `L + 1 >= 2` on, i.e. the mean of
+/// the face's edges' new points; its tangents are the first harmonic of those points
+/// (the child's corners in order). A base face's child is not yet a circulant block (a
+/// base vertex of valence other than 4 gives an improved face beside it at level 1).
+fn improved_mid_edge_terms(
+    l: &Level,
+    level: usize,
+    tangents: bool,
+    mut f: impl FnMut(usize, Result<&LimitTerms, NoRule>),
+) {
+    if level == 0 {
+        for face in 0..l.num_faces() {
+            f(
+                face,
+                Err(NoRule {
+                    what: "position",
+                    reason: "under the improved mid-edge weights a face has a limit rule \
+                             from level 1 on (refine at least one level)",
+                }),
+            );
+        }
+        return;
+    }
+    let tagged = crate::split::dual::has_tags(l);
+    let mut improved =
+        crate::split::weights::ImprovedMidEdge::new(l, krpa_scheme::MidEdgeWeights::Improved);
+    let mut t = LimitTerms {
+        pos: Vec::new(),
+        tan1: Vec::new(),
+        tan2: Vec::new(),
+    };
+    let (mut w, mut c, mut s, mut row) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let [wa, wb] = MidEdge::EDGE;
+    for face in 0..l.num_faces() {
+        if tagged && !crate::split::dual::face_is_smooth(l, SchemeKind::MidEdge, face) {
+            f(
+                face,
+                Err(NoRule {
+                    what: "position",
+                    reason: "a dual-scheme face at a crease, semi-sharp edge or sharp vertex \
+                             (its child is not made from its own corners alone)",
+                }),
+            );
+            continue;
+        }
+        clear(&mut t);
+        let fv = l.face_vertices(face);
+        let n = fv.len();
+        MidEdge::face_limit_weights(n, &mut w);
+        if tangents {
+            MidEdge::face_tangent_weights(n, &mut c, &mut s);
+        }
+        // The child's corner j is the new point of edge j (from corner j to j + 1).
+        for (j, &e) in l.face_edges(face).iter().enumerate() {
+            if !improved.row(l, e as usize, &mut row) {
+                row.clear();
+                row.extend_from_slice(&[(fv[j], wa), (fv[(j + 1) % n], wb)]);
+            }
+            t.pos.extend(row.iter().map(|&(v, x)| (v, x * w[j])));
+            if tangents {
+                t.tan1.extend(row.iter().map(|&(v, x)| (v, x * c[j])));
+                t.tan2.extend(row.iter().map(|&(v, x)| (v, x * s[j])));
+            }
         }
         f(face, Ok(&t));
     }
@@ -458,32 +608,24 @@ fn apply<P: Primvar>(dst: &mut P, src: &[P], terms: &[(u32, f64)]) {
 pub(crate) fn no_rule_error(
     scheme: SchemeKind,
     level: usize,
+    faces: bool,
     index: usize,
     e: NoRule,
 ) -> SubdivError {
     SubdivError::NoLimitRule {
         scheme: scheme.name(),
         what: e.what,
-        site: if scheme.limit_at_faces() {
-            "face"
-        } else {
-            "vertex"
-        },
+        site: if faces { "face" } else { "vertex" },
         index,
         level,
         reason: e.reason,
     }
 }
 
-/// [`SubdivError::LimitSites`] unless the scheme's limit sites are faces (`faces`) or
-/// vertices (`!faces`).
+/// [`SubdivError::LimitSites`] for face limits (`faces`) of a scheme without them (the
+/// primal schemes); every scheme has vertex limits.
 pub(crate) fn check_sites(scheme: SchemeKind, faces: bool) -> Result<(), SubdivError> {
     match (scheme.limit_at_faces(), faces) {
-        (true, false) => Err(SubdivError::LimitSites {
-            scheme: scheme.name(),
-            sites: "faces",
-            api: "face_limit",
-        }),
         (false, true) => Err(SubdivError::LimitSites {
             scheme: scheme.name(),
             sites: "vertices",
@@ -505,8 +647,10 @@ impl PrimvarRefiner<'_> {
     /// * Catmull-Clark, Loop, bilinear: everywhere, krpa-scheme's limit and tangent masks
     ///   (OpenSubdiv's).
     /// * sqrt(3) (Kobbelt 2000): an interior vertex by [`Sqrt3::limit_mask`] and the first
-    ///   harmonic of its ring ([`Sqrt3::tangent_masks`]), unless the next step trisects a
-    ///   boundary edge of one of its faces (steps from odd levels do); a boundary vertex by
+    ///   harmonic of its ring ([`Sqrt3::tangent_masks`]); when the next step trisects a
+    ///   boundary or crease edge of one of its faces (steps from odd levels do), those masks
+    ///   of its child one level down pulled back through that step (the dominant left
+    ///   eigenvector of the two-step matrix; see `src/limit_step.rs`); a boundary vertex by
     ///   the ternary cubic B-spline's limit `(1, 4, 1) / 6` on its boundary neighbours
     ///   (positions only).
     /// * butterfly, Kobbelt, interpolating sqrt(3): every position is the point itself
@@ -514,8 +658,13 @@ impl PrimvarRefiner<'_> {
     ///   vertices whose neighbours are regular or on the boundary
     ///   ([`Butterfly::tangent_masks`]) and at regular interior Kobbelt vertices (the
     ///   four-point derivative [`Kobbelt::TANGENT`] along both grid lines).
-    /// * Doo-Sabin, mid-edge: none at vertices, [`SubdivError::LimitSites`]: see
-    ///   [`face_limit`](Self::face_limit).
+    /// * Doo-Sabin, mid-edge (dual schemes: a vertex has no child vertex): at each interior
+    ///   vertex the limit point of its *vertex face* one level down, the face its children
+    ///   make (Doo-Sabin: its corner points; mid-edge: its edge midpoints), i.e. that face's
+    ///   [`face_limit`](Self::face_limit) (the centroid of its corners, tangents their first
+    ///   harmonic) pulled back through the step. No rule at boundary vertices (they make no
+    ///   face) nor beside a crease, semi-sharp edge or sharp vertex. The faces' own limit
+    ///   points: [`face_limit`](Self::face_limit).
     ///
     /// Tangents are unnormalised; the normal is `tan1 x tan2` (for the harmonic masks the
     /// pair spans the tangent plane without a fixed scale).
@@ -523,8 +672,20 @@ impl PrimvarRefiner<'_> {
     /// # Errors
     /// [`SubdivError::NoSuchLevel`], or [`SubdivError::BufferLength`] when a buffer does
     /// not have one value per vertex of `level`, [`SubdivError::NonFinite`] naming the first
-    /// value of `src` that is NaN or infinite, [`SubdivError::NoLimitRule`],
-    /// [`SubdivError::LimitSites`].
+    /// value of `src` that is NaN or infinite, [`SubdivError::NoLimitRule`].
+    ///
+    /// ```
+    /// use krpa_subdiv::{PrimvarRefiner, Refiner, TopologyDescriptor};
+    /// use krpa_scheme::{Options, SchemeKind};
+    /// // Doo-Sabin on a tetrahedron: vertex 0's limit is the centroid of its three corner
+    /// // points, each of which weighs it alpha_0 = 2/3 (a triangle's own corner).
+    /// let t = TopologyDescriptor::new(4, &[3; 4], &[0, 1, 2, 0, 3, 1, 0, 2, 3, 1, 3, 2]);
+    /// let r = Refiner::new(SchemeKind::DooSabin, Options::default(), &t).unwrap();
+    /// let p = [[1.0f64], [0.0], [0.0], [0.0]];
+    /// let mut l = vec![[0.0]; 4];
+    /// PrimvarRefiner::new(&r).limit(0, &p, &mut l, None).unwrap();
+    /// assert!((l[0][0] - 2.0 / 3.0).abs() < 1e-15);
+    /// ```
     ///
     /// ```
     /// use glam::DVec3;
@@ -559,7 +720,7 @@ impl PrimvarRefiner<'_> {
         tangents: Option<(&mut [P], &mut [P])>,
     ) -> Result<(), SubdivError> {
         check_sites(self.refiner().scheme(), false)?;
-        self.limit_sites(level, src, pos, tangents, true)
+        self.limit_sites(level, src, pos, tangents, false, true)
             .map(|_| ())
     }
 
@@ -602,19 +763,17 @@ impl PrimvarRefiner<'_> {
         tangents: Option<(&mut [P], &mut [P])>,
     ) -> Result<(), SubdivError> {
         check_sites(self.refiner().scheme(), true)?;
-        self.limit_sites(level, src, pos, tangents, true)
+        self.limit_sites(level, src, pos, tangents, true, true)
             .map(|_| ())
     }
 
-    /// As [`limit`](Self::limit) (primal schemes) or [`face_limit`](Self::face_limit) (the
-    /// dual schemes: one value per face), but the sites without a rule are skipped (their
-    /// outputs are left as they are) instead of failing: returns per site whether it has
-    /// one. Useful for sqrt(3) on open meshes and for tangents of the interpolating
-    /// schemes.
+    /// As [`limit`](Self::limit) (one value per vertex, every scheme), but the vertices
+    /// without a rule are skipped (their outputs are left as they are) instead of failing:
+    /// returns per vertex whether it has one. Useful for the dual schemes' boundaries, sqrt(3)
+    /// darts and tangents of the interpolating schemes.
     ///
     /// # Errors
-    /// As [`limit`](Self::limit), but no [`SubdivError::NoLimitRule`] and no
-    /// [`SubdivError::LimitSites`].
+    /// As [`limit`](Self::limit), but no [`SubdivError::NoLimitRule`].
     ///
     /// ```
     /// use krpa_subdiv::{PrimvarRefiner, Refiner, TopologyDescriptor};
@@ -635,7 +794,35 @@ impl PrimvarRefiner<'_> {
         pos: &mut [P],
         tangents: Option<(&mut [P], &mut [P])>,
     ) -> Result<Vec<bool>, SubdivError> {
-        self.limit_sites(level, src, pos, tangents, false)
+        self.limit_sites(level, src, pos, tangents, false, false)
+    }
+
+    /// As [`face_limit`](Self::face_limit), but the faces without a rule are skipped (their
+    /// outputs are left as they are) instead of failing: returns per face whether it has
+    /// one.
+    ///
+    /// # Errors
+    /// As [`face_limit`](Self::face_limit), but no [`SubdivError::NoLimitRule`].
+    ///
+    /// ```
+    /// use krpa_subdiv::{PrimvarRefiner, Refiner, TopologyDescriptor};
+    /// use krpa_scheme::{Options, SchemeKind};
+    /// let quad = TopologyDescriptor::new(4, &[4], &[0, 1, 2, 3]);
+    /// let r = Refiner::new(SchemeKind::MidEdge, Options::default(), &quad).unwrap();
+    /// let p = [[0.0f64], [4.0], [4.0], [0.0]];
+    /// let mut l = vec![[0.0]; 1];
+    /// assert_eq!(PrimvarRefiner::new(&r).face_limit_where_defined(0, &p, &mut l, None).unwrap(), vec![true]);
+    /// assert_eq!(l[0][0], 2.0);
+    /// ```
+    pub fn face_limit_where_defined<P: Primvar>(
+        &self,
+        level: usize,
+        src: &[P],
+        pos: &mut [P],
+        tangents: Option<(&mut [P], &mut [P])>,
+    ) -> Result<Vec<bool>, SubdivError> {
+        check_sites(self.refiner().scheme(), true)?;
+        self.limit_sites(level, src, pos, tangents, true, false)
     }
 
     fn limit_sites<P: Primvar>(
@@ -644,6 +831,7 @@ impl PrimvarRefiner<'_> {
         src: &[P],
         pos: &mut [P],
         tangents: Option<(&mut [P], &mut [P])>,
+        faces: bool,
         strict: bool,
     ) -> Result<Vec<bool>, SubdivError> {
         let r = self.refiner();
@@ -655,11 +843,7 @@ impl PrimvarRefiner<'_> {
         }
         let l = r.level(level);
         let n = l.num_vertices();
-        let sites = if r.scheme().limit_at_faces() {
-            l.num_faces()
-        } else {
-            n
-        };
+        let sites = if faces { l.num_faces() } else { n };
         for (what, len, want) in [
             ("limit source", src.len(), n),
             ("limit positions", pos.len(), sites),
@@ -688,7 +872,7 @@ impl PrimvarRefiner<'_> {
         let want = tangents.is_some();
         let mut defined = vec![false; sites];
         let mut first_error = None;
-        for_each_limit(r, level, want, |v, t| match t {
+        for_each_limit(r, level, faces, want, |v, t| match t {
             Ok(t) => {
                 defined[v] = true;
                 apply(&mut pos[v], src, &t.pos);
@@ -704,7 +888,7 @@ impl PrimvarRefiner<'_> {
             }
         });
         if strict && let Some((v, e)) = first_error {
-            return Err(no_rule_error(r.scheme(), level, v, e));
+            return Err(no_rule_error(r.scheme(), level, faces, v, e));
         }
         Ok(defined)
     }

@@ -393,13 +393,12 @@ fn refined_own(d: &ObjData, scheme: crate::Scheme, levels: u32) -> Result<ObjDat
     crate::own::subdivide(
         d,
         "figure",
-        scheme,
         own,
         levels,
         krpa_subdiv::DEFAULT_MEMORY_BUDGET,
         false,
         false,
-        (None, None),
+        (None, None, None),
     )
     .map(|s| s.data)
     .map_err(|e| match e {
