@@ -13,6 +13,11 @@
 //! the scheme makes of the mesh with the hole faces removed (its boundary rule: no faces at
 //! a boundary, CGAL's), compared as polygons of points.
 
+// The comparisons index several parallel per-level and per-face tables at once, and the
+// scheme table names full function types: plain index loops and spelled-out types read
+// better here.
+#![allow(clippy::type_complexity, clippy::needless_range_loop)]
+
 mod common;
 
 use krpa_scheme::{BoundaryInterpolation, Options, SchemeKind};

@@ -241,6 +241,9 @@ impl Rows {
     }
 }
 
+/// sqrt(3)'s smooth vertex weights `(own, neighbour)` per valence.
+type Sqrt3Smooth = PerValence<(f64, f64), fn(usize) -> (f64, f64)>;
+
 /// A rule of krpa-scheme evaluated once per valence: `get(n)` is `rule(n)` bit for bit,
 /// computed the first time valence `n` is met (the engine's mask cache of issue 13; the
 /// weights themselves stay in krpa-scheme). The table grows to the largest valence asked
@@ -314,7 +317,7 @@ fn tri_next(c: usize) -> usize {
 /// The corner before corner `c` of its triangle.
 #[inline]
 fn tri_prev(c: usize) -> usize {
-    if c % 3 == 0 { c + 2 } else { c - 1 } // not a weight: corner arithmetic
+    if c.is_multiple_of(3) { c + 2 } else { c - 1 } // not a weight: corner arithmetic
 }
 
 /// Every parent vertex kept at its child vertex (the interpolating schemes).
@@ -796,7 +799,7 @@ fn sqrt3_vertex(
     sharpness: &[f32],
     trisect: bool,
     f: f64,
-    smooth: &mut PerValence<(f64, f64), fn(usize) -> (f64, f64)>,
+    smooth: &mut Sqrt3Smooth,
     terms: &mut Vec<(u32, f64)>,
 ) {
     let vv = v as u32;
@@ -862,7 +865,7 @@ pub(crate) fn sqrt3(p: &Level, trisect: bool) -> WeightTable {
     t.reserve(nv + nf, nv + p.vert_edges.len() + p.face_verts.len());
     let mut terms: Vec<(u32, f64)> = Vec::new();
     let (mut before, mut after) = (Vec::new(), Vec::new());
-    let mut smooth: PerValence<_, fn(usize) -> (f64, f64)> = PerValence::new(Sqrt3::vertex_weights);
+    let mut smooth: Sqrt3Smooth = PerValence::new(Sqrt3::vertex_weights);
     for v in 0..p.num_vertices() {
         terms.clear();
         let vv = v as u32;

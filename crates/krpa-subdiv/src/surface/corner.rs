@@ -26,14 +26,14 @@ type P3 = [f64; 3];
 /// Eigenvalues closer than this count as one (a double subdominant eigenvalue).
 const CLUSTER: f64 = 1e-9;
 
-/// The one ring of `v` at level 0 of `r` in OpenSubdiv's order (the vertex, the far end of
+/// The one ring of `v` at level `level` of `r` in OpenSubdiv's order (the vertex, the far end of
 /// each of its edges, then for Catmull-Clark the corner opposite `v` in each of its faces),
-/// and its child's in the same order at level 1 of `rr` (the refinement of that level).
+/// and its child's in the same order at level `level + 1` of `rr` (the refinement of that level).
 /// `None` where the ring is not closed under refinement (faces that are not quads or
 /// triangles of the scheme) or repeats a vertex.
-fn rings(r: &Refiner, rr: &Refiner, v: usize) -> Option<(Vec<usize>, Vec<usize>)> {
-    let lev = r.level(0);
-    let rf = rr.refinement(0);
+fn rings(r: &Refiner, rr: &Refiner, level: usize, v: usize) -> Option<(Vec<usize>, Vec<usize>)> {
+    let lev = r.level(level);
+    let rf = rr.refinement(level);
     let quads = r.scheme() == SchemeKind::CatmullClark;
     let mut parent = vec![v];
     let mut child = vec![rf.vertex_child_vertex(v)];
@@ -62,19 +62,19 @@ fn rings(r: &Refiner, rr: &Refiner, v: usize) -> Option<(Vec<usize>, Vec<usize>)
 
 /// The one-ring subdivision matrix of `v` (rows: the child ring, columns: the parent ring)
 /// and the ring, or `None` when the ring is not closed under one step.
-fn one_ring_matrix(r: &Refiner, v: usize) -> Option<(DMatrix<f64>, Vec<usize>)> {
+fn one_ring_matrix(r: &Refiner, level: usize, v: usize) -> Option<(DMatrix<f64>, Vec<usize>)> {
     let owned;
-    let rr = if r.num_levels() >= 2 {
+    let rr = if r.num_levels() >= level + 2 {
         r
     } else {
         let mut c = r.clone();
-        c.refine_uniform(1).ok()?;
+        c.refine_uniform(level + 1).ok()?;
         owned = c;
         &owned
     };
-    let (parent, child) = rings(r, rr, v)?;
+    let (parent, child) = rings(r, rr, level, v)?;
     let m = parent.len();
-    let n0 = r.level(0).num_vertices();
+    let n0 = r.level(level).num_vertices();
     let mut s = DMatrix::zeros(m, m);
     let pr = PrimvarRefiner::new(rr);
     // Three unit impulses per refinement, one per coordinate.
@@ -85,7 +85,7 @@ fn one_ring_matrix(r: &Refiner, v: usize) -> Option<(DMatrix<f64>, Vec<usize>)> 
                 src[p][c] = 1.0;
             }
         }
-        let out = pr.interpolate(1, &src).ok()?;
+        let out = pr.interpolate(level + 1, &src).ok()?;
         for (row, &cv) in child.iter().enumerate() {
             let val = out.get(cv)?;
             for c in 0..3 {
@@ -151,8 +151,8 @@ fn cross(a: P3, b: P3) -> P3 {
 }
 
 /// The orientation of the faces around `v`: the sum of their Newell normals.
-fn ring_orientation(r: &Refiner, v: usize, pts: &[P3]) -> P3 {
-    let lev = r.level(0);
+fn ring_orientation(r: &Refiner, level: usize, v: usize, pts: &[P3]) -> P3 {
+    let lev = r.level(level);
     let mut n = [0.0; 3];
     for &f in lev.vertex_faces(v) {
         let fv = lev.face_vertices(f as usize);
@@ -167,13 +167,13 @@ fn ring_orientation(r: &Refiner, v: usize, pts: &[P3]) -> P3 {
     n
 }
 
-/// The exact limit position of vertex `v` of level 0 of `r` and two tangents spanning its
+/// The exact limit position of vertex `v` of level `level` of `r` (`pts` that level's points) and two tangents spanning its
 /// tangent plane, ordered so that `t1 x t2` has the orientation of the faces around `v`
 /// (see the module docs). `None` when the one ring is not closed under refinement, the
 /// eigenvalue 1 is not simple and dominant, or the subdominant tangents are parallel
 /// (degenerate data).
-pub(crate) fn eigen_limit(r: &Refiner, pts: &[P3], v: usize) -> Option<[P3; 3]> {
-    let (s, ring) = one_ring_matrix(r, v)?;
+pub(crate) fn eigen_limit(r: &Refiner, level: usize, pts: &[P3], v: usize) -> Option<[P3; 3]> {
+    let (s, ring) = one_ring_matrix(r, level, v)?;
     let m = s.nrows();
     let st = s.transpose();
     let schur = Schur::try_new(st.clone(), f64::EPSILON, 20_000)?;
@@ -210,7 +210,7 @@ pub(crate) fn eigen_limit(r: &Refiner, pts: &[P3], v: usize) -> Option<[P3; 3]> 
     if len.is_nan() || len <= 1e-10 * scale * scale {
         return None;
     }
-    let o = ring_orientation(r, v, pts);
+    let o = ring_orientation(r, level, v, pts);
     if n[0] * o[0] + n[1] * o[1] + n[2] * o[2] < 0.0 {
         Some([position, t2, t1])
     } else {
@@ -218,16 +218,16 @@ pub(crate) fn eigen_limit(r: &Refiner, pts: &[P3], v: usize) -> Option<[P3; 3]> 
     }
 }
 
-/// Whether vertex `v` of level 0 of `r` is one where the scheme's limit masks are not its
+/// Whether vertex `v` of level `level` of `r` is one where the scheme's limit masks are not its
 /// limit and the eigen-analysis gives it: a dart, or a boundary vertex under the crease
 /// rule with other than the regular number of faces (2 for Catmull-Clark, 3 for Loop), both
 /// manifold, and not next to an interior vertex of valence 2. Not interior vertices of
 /// valence 2 themselves: there the subdominant pair of the one-ring
 /// matrix is not the tangent plane of the faces (their normal was found a quarter turn off),
 /// so they keep the masks of the last local level.
-pub(crate) fn needs_eigen_limit(r: &Refiner, v: usize) -> bool {
+pub(crate) fn needs_eigen_limit(r: &Refiner, level: usize, v: usize) -> bool {
     use krpa_scheme::Rule;
-    let lev = r.level(0);
+    let lev = r.level(level);
     if lev.is_vertex_non_manifold(v) {
         return false;
     }

@@ -1710,8 +1710,8 @@ pub(crate) fn vertex_limit(
         // plane from the eigen-analysis of the vertex's own subdivision matrix.
         if !refine_on
             && is_settled
-            && super::corner::needs_eigen_limit(r, v)
-            && let Some([position, du, dv]) = super::corner::eigen_limit(r, pts, v)
+            && super::corner::needs_eigen_limit(r, level, v)
+            && let Some([position, du, dv]) = super::corner::eigen_limit(r, level, pts, v)
         {
             return Ok(Some(LimitPoint {
                 position,
