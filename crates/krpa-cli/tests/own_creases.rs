@@ -104,8 +104,9 @@ fn sqrt3_takes_crease_and_corner_tags() {
     );
     let dir = tempfile::tempdir().expect("tempdir");
     // --limit at an odd level of a creased mesh: the interior vertices of the faces along
-    // a crease have no limit rule before the trisecting step (bad input naming the vertex,
-    // exit 3), nothing written.
+    // a crease have no mask of their own before the trisecting step; their limit is the
+    // next level's mask pulled back through the step (`krpa_subdiv`'s `limit_step`), so
+    // the run succeeds without a warning about limits and writes the mesh.
     let out = dir.path().join("limit.obj");
     let o = krpa(&[
         "subdivide",
@@ -119,9 +120,9 @@ fn sqrt3_takes_crease_and_corner_tags() {
         out.to_str().expect("path"),
     ]);
     let e = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(3), "{e}");
-    assert!(e.contains("no limit position at vertex"), "{e}");
-    assert!(!out.exists());
+    assert_eq!(o.status.code(), Some(0), "{e}");
+    assert!(!e.contains("no limit rule"), "{e}");
+    assert!(out.exists());
 }
 
 /// Doo-Sabin and mid-edge take crease and corner tags (Chaikin's rule along creases).
