@@ -473,7 +473,8 @@ impl StencilTable {
     /// assert_eq!(StencilTable::refined(&r, 1).unwrap().len(), 6);
     /// ```
     pub fn len(&self) -> usize {
-        self.offsets.len() - 1
+        // A default table has no offsets at all: no stencils.
+        self.offsets.len().saturating_sub(1)
     }
     /// Whether there are no stencils.
     ///
